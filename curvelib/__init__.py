@@ -1,0 +1,35 @@
+"""curvelib: the scale-invariant H^1 metric on closed polygons.
+
+A reproducible companion to Bauer, Bruveris, Harms, Michor, "Soliton solutions for the
+elastic metric on spaces of curves" (arXiv:1702.04344).  Closed polygons are arrays of
+shape ``(n, d)``; see :mod:`curvelib.operators` for the conventions.
+"""
+
+from .conservation import angular_momentum, energy, linear_momentum, scaling_momentum
+from .geodesic import GeodesicResult, geodesic_acceleration, shoot
+from .hamiltonian import HamiltonianResult, hamiltonian, hamiltonian_gradient, shoot_hamiltonian
+from .metric import cometric, extended_cometric, metric, momentum, velocity
+from .operators import (
+    curve_length,
+    d_s,
+    d_s_adjoint,
+    d_s_adjoint_inverse,
+    d_s_inverse,
+    divide_ds,
+    edge_lengths,
+    edge_vectors,
+    pi_0,
+    pi_1,
+    tail_sums,
+    times_ds,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "GeodesicResult", "HamiltonianResult", "angular_momentum", "cometric", "curve_length", "d_s",
+    "d_s_adjoint", "d_s_adjoint_inverse", "d_s_inverse", "divide_ds", "edge_lengths", "edge_vectors",
+    "energy", "extended_cometric", "geodesic_acceleration", "hamiltonian", "hamiltonian_gradient",
+    "linear_momentum", "metric", "momentum", "pi_0", "pi_1", "scaling_momentum", "shoot",
+    "shoot_hamiltonian", "tail_sums", "times_ds", "velocity",
+]

@@ -1,0 +1,99 @@
+"""Input validation shared by all public functions.
+
+Every public function of :mod:`curvelib` funnels its array arguments through
+these helpers, so that bad input fails early with a message that names the
+argument and the problem instead of producing NaNs deep inside a solver.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["as_polygon", "as_vertex_field", "as_times", "as_positive_scalar"]
+
+
+def _as_real_array(value, name: str) -> np.ndarray:
+    """Convert ``value`` to a float64 array, rejecting complex, object and bool dtypes."""
+    try:
+        arr = np.asarray(value)
+    except Exception as exc:  # ragged nested lists and the like
+        raise TypeError(f"{name} must be an array of real numbers: {exc}") from None
+    if arr.dtype == object:
+        raise TypeError(f"{name} must be an array of real numbers, got dtype object")
+    if np.iscomplexobj(arr):
+        raise TypeError(f"{name} must be real, got complex dtype {arr.dtype}")
+    if arr.dtype == bool or not np.issubdtype(arr.dtype, np.number):
+        raise TypeError(f"{name} must be an array of real numbers, got dtype {arr.dtype}")
+    return np.asarray(arr, dtype=np.float64)
+
+
+def _check_finite(arr: np.ndarray, name: str) -> None:
+    if not np.all(np.isfinite(arr)):
+        bad = np.argwhere(~np.isfinite(arr))[0]
+        raise ValueError(f"{name} must be finite; found {arr[tuple(bad)]} at index {tuple(bad.tolist())}")
+
+
+def as_polygon(c, name: str = "c", check_edges: bool = True) -> np.ndarray:
+    """Validate a closed polygon: a finite real array of shape ``(n, d)``, n >= 3, d >= 2.
+
+    With ``check_edges`` (the default) every edge must have positive length, since the
+    metric of Def. ``def:m:metric`` divides by the edge lengths; a polygon with a
+    zero-length edge is not an immersion.
+    """
+    arr = _as_real_array(c, name)
+    if arr.ndim != 2:
+        raise ValueError(f"{name} must have shape (n, d), got an array with shape {arr.shape}")
+    n, d = arr.shape
+    if n < 3:
+        raise ValueError(f"{name} must have at least 3 vertices, got n = {n}")
+    if d < 2:
+        raise ValueError(f"{name} must have dimension d >= 2, got d = {d}")
+    _check_finite(arr, name)
+    if check_edges:
+        edges = np.roll(arr, -1, axis=0) - arr
+        lengths = np.sqrt(np.einsum("ij,ij->i", edges, edges))
+        scale = np.max(np.abs(arr)) if arr.size else 0.0
+        short = np.flatnonzero(lengths <= 1e-14 * max(scale, 1e-300))
+        if short.size:
+            i = int(short[0])
+            raise ValueError(
+                f"{name} has a zero-length edge {i} (vertex {i} coincides with vertex {(i + 1) % n}); "
+                "a polygon with a collapsed edge is not an immersion"
+            )
+    return arr
+
+
+def as_vertex_field(h, shape: tuple, name: str = "h") -> np.ndarray:
+    """Validate a vertex array (velocity or covector) of the given ``(n, d)`` shape."""
+    arr = _as_real_array(h, name)
+    if arr.shape != tuple(shape):
+        raise ValueError(f"{name} must have the shape {tuple(shape)} of the polygon, got {arr.shape}")
+    _check_finite(arr, name)
+    return arr
+
+
+def as_times(t, name: str = "t") -> np.ndarray:
+    """Validate evaluation times: a finite, strictly increasing 1-d array with at least one entry."""
+    arr = _as_real_array(t, name)
+    if arr.ndim == 0:
+        arr = arr[None]
+    if arr.ndim != 1 or arr.size == 0:
+        raise ValueError(f"{name} must be a non-empty 1-d array of times, got shape {arr.shape}")
+    _check_finite(arr, name)
+    if arr.size > 1 and not np.all(np.diff(arr) > 0):
+        i = int(np.flatnonzero(np.diff(arr) <= 0)[0])
+        raise ValueError(f"{name} must be strictly increasing; {name}[{i + 1}] = {arr[i + 1]} <= {name}[{i}] = {arr[i]}")
+    return arr
+
+
+def as_positive_scalar(x, name: str) -> float:
+    """Validate a finite, strictly positive real scalar."""
+    if isinstance(x, (bool, np.bool_)) or not np.isscalar(x) or np.iscomplexobj(x):
+        raise TypeError(f"{name} must be a real number, got {x!r}")
+    try:
+        val = float(x)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a real number, got {x!r}") from None
+    if not np.isfinite(val) or val <= 0:
+        raise ValueError(f"{name} must be finite and > 0, got {x!r}")
+    return val

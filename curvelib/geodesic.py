@@ -1,0 +1,256 @@
+r"""The geodesic equation on piecewise linear curves (Thm ``thm:g:geo``) and shooting.
+
+.. math::
+
+    c_{tt} = G_c(c, c_t)\,c_t - \tfrac12 G_c(c_t, c_t)\,c
+             + D_s^{-1}\pi_0\Big(\frac{\langle e^i, \delta u^i\rangle \delta u^i
+                                 - \frac12|\delta u^i|^2 e^i}{(\ell^i)^3}\Big)
+
+with edges :math:`e^i = c^{i+1}-c^i` and :math:`\delta u^i = c_t^{i+1}-c_t^i`.
+The equation lives on :math:`\mathcal P^1_0` (mean-zero positions and velocities):
+its term :math:`-\frac12 G_c(c_t,c_t)\,c` depends on where the centroid is.
+
+Internally the kernels work coordinate-major, on arrays of shape ``(d, n)``, so that
+every operation streams over contiguous memory; the ODE state of :func:`shoot` is
+stored in that layout and no transposes happen inside the solver loop.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from ._validation import as_polygon, as_times, as_vertex_field
+from .metric import metric
+from .operators import _edges, _lengths
+
+__all__ = ["geodesic_acceleration", "shoot", "GeodesicResult"]
+
+_MEAN_RTOL = 1e-10
+
+
+def _edge_diff_cm(x: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """Cyclic forward differences along the vertex axis of a ``(d, n)`` array."""
+    np.subtract(x[:, 1:], x[:, :-1], out=out[:, :-1])
+    np.subtract(x[:, 0], x[:, -1], out=out[:, -1])
+    return out
+
+
+def _acceleration_cm(c: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Right-hand side of Thm ``thm:g:geo`` on coordinate-major ``(d, n)`` arrays.
+
+    Returns ``(acceleration, ell)``: the acceleration, shape ``(d, n)``, and the edge
+    lengths, shape ``(n,)`` (reused by callers for events and energies).
+    """
+    d, n = c.shape
+    e = _edge_diff_cm(c, np.empty_like(c))
+    du = _edge_diff_cm(u, np.empty_like(u))
+    # Per-edge scalars, accumulated coordinate by coordinate (d is small).
+    ell2 = e[0] * e[0]
+    ed = e[0] * du[0]
+    dd = du[0] * du[0]
+    for k in range(1, d):
+        ell2 += e[k] * e[k]
+        ed += e[k] * du[k]
+        dd += du[k] * du[k]
+    ell = np.sqrt(ell2)
+    length = ell.sum()
+    inv_ell = 1.0 / ell
+    g_cu = np.dot(ed, inv_ell) / length  # G_c(c, u)
+    g_uu = np.dot(dd, inv_ell) / length  # G_c(u, u)
+    # m^i = w^i * ell^i with w the argument of D_s^{-1} pi_0 in Thm g:geo:
+    # m = (<e,du> du - |du|^2 e / 2) / ell^2.  pi_0 then D_s^{-1} gives
+    # cumsum(m - ell * sum(m) / L) shifted by one and centred.
+    inv_ell2 = inv_ell * inv_ell
+    ed *= inv_ell2
+    dd *= -0.5 * inv_ell2
+    acc = np.empty_like(c)
+    m = np.empty(n)
+    for k in range(d):
+        np.multiply(ed, du[k], out=m)
+        m += dd * e[k]
+        m -= ell * (m.sum() / length)
+        row = acc[k]
+        row[0] = 0.0
+        np.cumsum(m[:-1], out=row[1:])
+        row -= row.mean()
+        row += g_cu * u[k]
+        row -= (0.5 * g_uu) * c[k]
+    return acc, ell
+
+
+def _check_mean_zero(x: np.ndarray, name: str, scale: float) -> None:
+    mean = x.mean(axis=0)
+    if np.any(np.abs(mean) > _MEAN_RTOL * max(scale, 1e-300)):
+        raise ValueError(
+            f"{name} must have zero mean (the geodesic equation of Thm g:geo lives on P^1_0); "
+            f"got mean {mean}. Pass {name} - {name}.mean(axis=0), or use shoot(), which removes means."
+        )
+
+
+def geodesic_acceleration(c, u) -> np.ndarray:
+    r"""The acceleration :math:`c_{tt} = \Gamma_c(u, u)` of Thm ``thm:g:geo``, in O(n).
+
+    Parameters
+    ----------
+    c : array_like, shape (n, d)
+        Mean-zero closed polygon with edges of positive length.
+    u : array_like, shape (n, d)
+        Mean-zero velocity.
+
+    Returns
+    -------
+    ndarray, shape (n, d)
+        The mean-zero acceleration of the geodesic through ``c`` with velocity ``u``.
+
+    Raises
+    ------
+    ValueError
+        If ``c`` or ``u`` does not have zero mean (translations are factored out, and
+        the equation's term :math:`-\frac12 G_c(u,u)c` is only meaningful on
+        :math:`\mathcal P^1_0`), or on invalid shapes/values.
+    """
+    c = as_polygon(c)
+    u = as_vertex_field(u, c.shape, "u")
+    scale = float(np.abs(c).max())
+    _check_mean_zero(c, "c", scale)
+    _check_mean_zero(u, "u", float(np.abs(u).max()))
+    acc, _ = _acceleration_cm(np.ascontiguousarray(c.T), np.ascontiguousarray(u.T))
+    return acc.T.copy()
+
+
+@dataclass
+class GeodesicResult:
+    """A geodesic sampled at the requested times, as returned by :func:`shoot`.
+
+    Attributes
+    ----------
+    t : ndarray, shape (T,)
+        The times reached (all requested times, or those before the solver stopped).
+    c, u : ndarray, shape (T, n, d)
+        Mean-zero positions and velocities.
+    energy : ndarray, shape (T,)
+        :math:`G_c(c_t, c_t)`, constant along a geodesic.
+    status : str
+        ``"completed"``, ``"edge_collapse"`` (an edge shrank to zero length: the curve
+        leaves the immersions at ``t_stop``) or ``"solver_failure"``.
+    message : str
+        Human-readable explanation of ``status``.
+    t_stop : float
+        Last time the solution is valid up to (``t[-1]`` if completed).
+    centroid, drift : ndarray, shape (d,)
+        The means removed from ``c0`` and ``u0``.  The returned curves have centroid 0;
+        ``c + centroid`` places them back at the starting centroid (Hamilton's equations
+        on all of :math:`\\mathcal P^1` keep the centroid fixed, since
+        :math:`\\check K_c\\alpha` has zero mean).  ``drift`` is a pure translation of
+        zero energy and does not enter the geodesic of shapes.
+    nfev : int
+        Number of right-hand-side evaluations.
+    """
+
+    t: np.ndarray
+    c: np.ndarray
+    u: np.ndarray
+    energy: np.ndarray
+    status: str
+    message: str
+    t_stop: float
+    centroid: np.ndarray
+    drift: np.ndarray
+    nfev: int
+    solver: object = field(default=None, repr=False)
+
+    @property
+    def success(self) -> bool:
+        """True if every requested time was reached."""
+        return self.status == "completed"
+
+
+def _collapse_event(d: int, n: int, tol: float):
+    def event(_t, y):
+        e = _edge_diff_cm(y[: d * n].reshape(d, n), np.empty((d, n)))
+        ell = np.sqrt(np.einsum("ij,ij->j", e, e))
+        return ell.min() / ell.sum() - tol
+
+    event.terminal = True
+    event.direction = -1
+    return event
+
+
+def shoot(c0, u0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = "DOP853",
+          collapse_tol: float = 1e-8, **solver_options) -> GeodesicResult:
+    r"""Solve the geodesic equation (Thm ``thm:g:geo``) from ``(c0, u0)`` with ``solve_ivp``.
+
+    Parameters
+    ----------
+    c0 : array_like, shape (n, d)
+        Initial polygon (any centroid; its mean is removed).
+    u0 : array_like, shape (n, d)
+        Initial velocity (its mean is removed: a translation has zero energy).
+    t : array_like, shape (T,)
+        Strictly increasing output times; ``t[0]`` is the initial time.
+    rtol, atol : float
+        Tolerances of :func:`scipy.integrate.solve_ivp`; ``atol`` is relative to the
+        initial length of the curve, so results do not depend on its scale.
+    method : str
+        Integrator of ``solve_ivp`` (default ``"DOP853"``, 8th order).
+    collapse_tol : float
+        The integration stops (terminal event) when the shortest edge falls below
+        ``collapse_tol`` times the length: the curve then leaves the immersions.
+    **solver_options
+        Passed on to ``solve_ivp`` (e.g. ``max_step``).
+
+    Returns
+    -------
+    GeodesicResult
+        With ``status`` ``"completed"``, ``"edge_collapse"`` or ``"solver_failure"``;
+        never NaNs: on a stop only the times before it are returned.
+    """
+    c0 = as_polygon(c0, "c0")
+    u0 = as_vertex_field(u0, c0.shape, "u0")
+    t = as_times(t)
+    if not np.isfinite(rtol) or rtol <= 0 or not np.isfinite(atol) or atol <= 0:
+        raise ValueError(f"rtol and atol must be finite and > 0, got rtol={rtol}, atol={atol}")
+    n, d = c0.shape
+    centroid, drift = c0.mean(axis=0), u0.mean(axis=0)
+    c0, u0 = c0 - centroid, u0 - drift
+    scale = float(_lengths(_edges(c0)).sum())
+    c0, u0 = np.ascontiguousarray(c0.T), np.ascontiguousarray(u0.T)
+    nd = n * d
+
+    def rhs(_t, y):
+        acc, _ = _acceleration_cm(y[:nd].reshape(d, n), y[nd:].reshape(d, n))
+        return np.concatenate((y[nd:], acc.ravel()))
+
+    y0 = np.concatenate((c0.ravel(), u0.ravel()))
+    if t.size == 1:
+        ys = y0[:, None]
+        ts, status, message, nfev, sol = t, "completed", "only the initial time was requested", 0, None
+    else:
+        sol = solve_ivp(rhs, (t[0], t[-1]), y0, method=method, t_eval=t, rtol=rtol,
+                        atol=atol * scale, events=_collapse_event(d, n, collapse_tol), **solver_options)
+        ts, ys, nfev = sol.t, sol.y, sol.nfev
+        if sol.status == 1:
+            status = "edge_collapse"
+            message = (f"an edge collapsed at t = {sol.t_events[0][0]:.6g} (shortest edge < "
+                       f"{collapse_tol:g} x length): the curve leaves the immersions")
+        elif sol.status == 0:
+            status, message = "completed", "all requested times reached"
+        else:
+            status, message = "solver_failure", f"solve_ivp failed: {sol.message}"
+    ts = np.asarray(ts)
+    c = ys[:nd].T.reshape(-1, d, n).transpose(0, 2, 1)
+    u = ys[nd:].T.reshape(-1, d, n).transpose(0, 2, 1)
+    if not (np.all(np.isfinite(c)) and np.all(np.isfinite(u))):  # pragma: no cover - defensive
+        keep = np.all(np.isfinite(c), axis=(1, 2)) & np.all(np.isfinite(u), axis=(1, 2))
+        first_bad = int(np.argmin(keep))
+        ts, c, u = ts[:first_bad], c[:first_bad], u[:first_bad]
+        status, message = "solver_failure", "non-finite values produced; truncated before them"
+    t_stop = float(sol.t_events[0][0]) if status == "edge_collapse" else (float(ts[-1]) if ts.size else float(t[0]))
+    energy = np.array([metric(ci, ui, ui) for ci, ui in zip(c, u)])
+    return GeodesicResult(t=ts, c=np.ascontiguousarray(c), u=np.ascontiguousarray(u), energy=energy,
+                          status=status, message=message, t_stop=t_stop, centroid=centroid, drift=drift,
+                          nfev=int(nfev), solver=sol)
+

@@ -1,0 +1,189 @@
+r"""Hamilton's equations with the extended cometric on all of :math:`\mathcal P^1` (Sec. ``sec:h``).
+
+.. math::
+
+    H(c, \alpha) = \tfrac12 K_c(\alpha, \alpha), \qquad
+    c_t = \partial_\alpha H = \check K_c\alpha, \qquad
+    \alpha_t = -\partial_c H .
+
+With :math:`\alpha' = \alpha - \bar\alpha` and the cumulative sums
+:math:`A^m = \sum_{j \le m}\alpha'^j` (which do not depend on ``c``), the cometric of
+Thm ``thm:p:cometric`` becomes
+
+.. math::
+
+    H = \tfrac12\Big(\ell_c \sum_m \ell^m |A^m|^2 - \big|\sum_m \ell^m A^m\big|^2\Big),
+
+a function of the edge lengths only (Lemma ``lem:l:cometrics``).  Hence
+:math:`\partial H/\partial\ell^m = \frac12(S_2 + \ell_c|A^m|^2) - \langle S_1, A^m\rangle`
+with :math:`S_1 = \sum\ell^m A^m`, :math:`S_2 = \sum\ell^m|A^m|^2`, and
+:math:`\partial_c H = D_s^*\big(\frac{\partial H}{\partial\ell}\, e\big)`: an exact
+gradient in O(n).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from ._validation import as_polygon, as_times, as_vertex_field
+from .metric import _velocity
+from .operators import _d_s_adjoint, _edges, _lengths
+
+__all__ = ["hamiltonian", "hamiltonian_gradient", "shoot_hamiltonian", "HamiltonianResult"]
+
+
+def _prefix_sums(alpha: np.ndarray) -> np.ndarray:
+    return np.cumsum(alpha - alpha.mean(axis=0), axis=0)
+
+
+def _hamiltonian(ell: np.ndarray, alpha: np.ndarray) -> float:
+    A = _prefix_sums(alpha)
+    s1 = ell @ A
+    s2 = np.einsum("i,ij,ij->", ell, A, A)
+    return 0.5 * (ell.sum() * s2 - s1 @ s1)
+
+
+def _grad_c(c: np.ndarray, alpha: np.ndarray) -> np.ndarray:
+    e = _edges(c)
+    ell = _lengths(e)
+    A = _prefix_sums(alpha)
+    s1 = ell @ A
+    s2 = np.einsum("i,ij,ij->", ell, A, A)
+    dH_dell = 0.5 * (s2 + ell.sum() * np.einsum("ij,ij->i", A, A)) - A @ s1
+    # d ell^m / d c^{m+1} = e^m / ell^m and d ell^m / d c^m = -e^m / ell^m; with
+    # D_s^* beta = roll(beta/ell, 1) - beta/ell this is D_s^*(dH/dell * e).
+    return _d_s_adjoint(ell, dH_dell[:, None] * e)
+
+
+def hamiltonian(c, alpha) -> float:
+    r"""The Hamiltonian :math:`H(c,\alpha) = \frac12 K_c(\alpha,\alpha)` of Def. ``def:h:hamiltonian``.
+
+    Parameters
+    ----------
+    c : array_like, shape (n, d)
+    alpha : array_like, shape (n, d)
+        Any covector; only its zero-sum part enters.
+
+    Returns
+    -------
+    float
+        Equals ``0.5 * np.einsum("ij,ik,jk->", extended_cometric(c), alpha, alpha)``, in O(n).
+    """
+    c = as_polygon(c)
+    alpha = as_vertex_field(alpha, c.shape, "alpha")
+    return float(_hamiltonian(_lengths(_edges(c)), alpha))
+
+
+def hamiltonian_gradient(c, alpha) -> tuple[np.ndarray, np.ndarray]:
+    r"""Exact gradient :math:`(\partial_c H, \partial_\alpha H)` of the Hamiltonian (Sec. ``sec:h``).
+
+    Returns
+    -------
+    dH_dc, dH_dalpha : ndarray, shape (n, d)
+        ``dH_dalpha`` is :math:`\check K_c\alpha` (:func:`curvelib.velocity`); ``dH_dc``
+        is derived analytically (module docstring), O(n).
+    """
+    c = as_polygon(c)
+    alpha = as_vertex_field(alpha, c.shape, "alpha")
+    return _grad_c(c, alpha), _velocity(_lengths(_edges(c)), alpha)
+
+
+@dataclass
+class HamiltonianResult:
+    """A solution of Hamilton's equations, as returned by :func:`shoot_hamiltonian`.
+
+    Attributes
+    ----------
+    t : ndarray, shape (T,)
+    c, alpha : ndarray, shape (T, n, d)
+        Positions and momenta.  If ``c0`` has zero mean, so has ``c`` at all times.
+    hamiltonian : ndarray, shape (T,)
+        :math:`H(c, \\alpha)`, conserved.
+    status : str
+        ``"completed"``, ``"edge_collapse"`` or ``"solver_failure"``.
+    message : str
+    nfev : int
+    """
+
+    t: np.ndarray
+    c: np.ndarray
+    alpha: np.ndarray
+    hamiltonian: np.ndarray
+    status: str
+    message: str
+    nfev: int
+    solver: object = field(default=None, repr=False)
+
+    @property
+    def success(self) -> bool:
+        return self.status == "completed"
+
+
+def shoot_hamiltonian(c0, alpha0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = "DOP853",
+                      collapse_tol: float = 1e-8, **solver_options) -> HamiltonianResult:
+    r"""Integrate Hamilton's equations of Sec. ``sec:h`` on all of :math:`\mathcal P^1`.
+
+    Unlike :func:`curvelib.shoot`, nothing is projected: ``c0`` keeps its centroid and
+    ``alpha0`` may have any sum.  By the theorem of Sec. ``sec:h`` the range of
+    :math:`\check K_c` is :math:`\mathcal P^1_0`, so the centroid of ``c`` stays fixed,
+    and the curve is the geodesic with initial velocity ``velocity(c0, alpha0)``.
+
+    Parameters
+    ----------
+    c0 : array_like, shape (n, d)
+    alpha0 : array_like, shape (n, d)
+        Initial momentum (covector), arbitrary.
+    t : array_like, shape (T,)
+        Strictly increasing output times, ``t[0]`` the initial time.
+    rtol, atol : float
+        ``solve_ivp`` tolerances; ``atol`` is relative to the curve's length for ``c`` and
+        to ``max|alpha0|`` for ``alpha``.
+    collapse_tol : float
+        Stop when the shortest edge falls below ``collapse_tol`` times the length.
+    **solver_options
+        Passed on to ``solve_ivp``.
+
+    Returns
+    -------
+    HamiltonianResult
+    """
+    c0 = as_polygon(c0, "c0")
+    alpha0 = as_vertex_field(alpha0, c0.shape, "alpha0")
+    t = as_times(t)
+    n, d = c0.shape
+    nd = n * d
+
+    def rhs(_t, y):
+        c, alpha = y[:nd].reshape(n, d), y[nd:].reshape(n, d)
+        dc = _velocity(_lengths(_edges(c)), alpha)
+        return np.concatenate((dc.ravel(), -_grad_c(c, alpha).ravel()))
+
+    def collapse(_t, y):
+        ell = _lengths(_edges(y[:nd].reshape(n, d)))
+        return ell.min() / ell.sum() - collapse_tol
+
+    collapse.terminal, collapse.direction = True, -1
+    y0 = np.concatenate((c0.ravel(), alpha0.ravel()))
+    length0 = float(_lengths(_edges(c0)).sum())
+    atol_vec = np.concatenate((np.full(nd, atol * length0), np.full(nd, atol * max(np.abs(alpha0).max(), 1e-300))))
+    if t.size == 1:
+        ts, ys, status, message, nfev, sol = t, y0[:, None], "completed", "only the initial time was requested", 0, None
+    else:
+        sol = solve_ivp(rhs, (t[0], t[-1]), y0, method=method, t_eval=t, rtol=rtol, atol=atol_vec,
+                        events=collapse, **solver_options)
+        ts, ys, nfev = sol.t, sol.y, sol.nfev
+        if sol.status == 1:
+            status = "edge_collapse"
+            message = f"an edge collapsed at t = {sol.t_events[0][0]:.6g}: the curve leaves the immersions"
+        elif sol.status == 0:
+            status, message = "completed", "all requested times reached"
+        else:
+            status, message = "solver_failure", f"solve_ivp failed: {sol.message}"
+    c = ys[:nd].T.reshape(-1, n, d)
+    alpha = ys[nd:].T.reshape(-1, n, d)
+    H = np.array([_hamiltonian(_lengths(_edges(ci)), ai) for ci, ai in zip(c, alpha)])
+    return HamiltonianResult(t=np.asarray(ts), c=c, alpha=alpha, hamiltonian=H, status=status,
+                             message=message, nfev=int(nfev), solver=sol)

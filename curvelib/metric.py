@@ -1,0 +1,164 @@
+r"""The scale-invariant :math:`H^1` metric on polygons and its inverse (Thm ``thm:p:metric``, Lemma ``lem:h:extended_cometric``).
+
+.. math::
+
+    G_c(h, k) = \frac{1}{\ell_c}\sum_{i} \frac{\langle h^{i+1}-h^i, k^{i+1}-k^i\rangle}{\ell^i}
+
+Velocities ``h, k`` and covectors ``alpha, beta`` are vertex arrays of shape ``(n, d)``.
+Everything is O(n) except :func:`extended_cometric`, which returns the dense
+``(n, n)`` matrix of Lemma ``lem:h:extended_cometric`` for figures and checks.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validation import as_polygon, as_vertex_field
+from .operators import (
+    _check_sum_zero,
+    _d_s_adjoint,
+    _d_s_adjoint_inverse_over_ds,
+    _d_s_inverse,
+    _edges,
+    _lengths,
+    _tail_sums,
+)
+
+__all__ = ["metric", "momentum", "cometric", "extended_cometric", "velocity"]
+
+
+def _validated(c, *fields):
+    c = as_polygon(c)
+    out = [as_vertex_field(f, c.shape, name) for name, f in fields]
+    return (c, *out)
+
+
+def metric(c, h, k) -> float:
+    r"""The metric :math:`G_c(h, k)` of Thm ``thm:p:metric``.
+
+    Parameters
+    ----------
+    c : array_like, shape (n, d)
+        Foot point, a closed polygon with edges of positive length.
+    h, k : array_like, shape (n, d)
+        Tangent vectors (vertex velocities).  Adding a constant to ``h`` or ``k`` does
+        not change the value: the form is degenerate along translations.
+
+    Returns
+    -------
+    float
+    """
+    c, h, k = _validated(c, ("h", h), ("k", k))
+    ell = _lengths(_edges(c))
+    return float(np.einsum("ij,ij,i->", _edges(h), _edges(k), 1.0 / ell) / ell.sum())
+
+
+def momentum(c, h) -> np.ndarray:
+    r"""The momentum map :math:`\check G_c(h)` of Thm ``thm:p:mom``.
+
+    :math:`(\check G_c h)^i = \frac1{\ell_c}\Big(\frac{h^i-h^{i-1}}{\ell^{i-1}} - \frac{h^{i+1}-h^i}{\ell^i}\Big)`,
+    i.e. :math:`\frac1{\ell_c} D_s^*(D_s h\, ds)`.  The result (shape ``(n, d)``) always
+    has zero sum, and ``(momentum(c, h) * k).sum() == metric(c, h, k)``.
+    """
+    c, h = _validated(c, ("h", h))
+    ell = _lengths(_edges(c))
+    return _d_s_adjoint(ell, _edges(h)) / ell.sum()
+
+
+def cometric(c, alpha, beta) -> float:
+    r"""The cometric :math:`G_c^{-1}(\alpha, \beta)` of Thm ``thm:p:cometric``.
+
+    .. math:: G^{-1}_c(\alpha,\beta) = \sum_{i,j}\big(\lambda^1\lambda^{\max(i,j)} - \lambda^i\lambda^j\big)\langle\alpha^i,\beta^j\rangle
+
+    evaluated in O(n) as :math:`\ell_c\sum_k \ell^k\langle a^k, b^k\rangle` with
+    :math:`a = (D_s^*)^{-1}\alpha/ds` (proof of Thm ``thm:p:cometric``, Lemma ``lem:b:cometric``).
+
+    Parameters
+    ----------
+    c : array_like, shape (n, d)
+    alpha, beta : array_like, shape (n, d)
+        Covectors in :math:`T^*\mathcal{PI}^1_0`, i.e. with zero sum over the vertices;
+        a ``ValueError`` is raised otherwise.  For arbitrary covectors use
+        :func:`extended_cometric` or :func:`velocity`.
+    """
+    c, alpha, beta = _validated(c, ("alpha", alpha), ("beta", beta))
+    _check_sum_zero(alpha, None, "alpha", "T*PI^1_0")
+    _check_sum_zero(beta, None, "beta", "T*PI^1_0")
+    ell = _lengths(_edges(c))
+    a = _d_s_adjoint_inverse_over_ds(ell, alpha)
+    b = _d_s_adjoint_inverse_over_ds(ell, beta)
+    return float(ell.sum() * np.einsum("i,ij,ij->", ell, a, b))
+
+
+def extended_cometric(c) -> np.ndarray:
+    r"""The scalar weights :math:`K_{ij}(c)` of the extended cometric (Lemma ``lem:h:extended_cometric``).
+
+    .. math::
+
+        K_{ij} = \lambda^1\lambda^{\max(i,j)} - \lambda^i\lambda^j
+                 + \frac{\kappa^1}{n}(\lambda^i+\lambda^j) - \frac{\lambda^1}{n}(\kappa^i+\kappa^j)
+                 - \frac{(\kappa^1)^2}{n^2} + \frac{\lambda^1}{n^2}\sum_k k^2\ell^k
+
+    with :math:`\lambda^i=\sum_{j\ge i}\ell^j`, :math:`\kappa^i=\sum_{j\ge i} j\ell^j`
+    (1-based indices as in the paper).  Then
+    :math:`K_c(\alpha,\beta) = \sum_{ij}K_{ij}\langle\alpha^i,\beta^j\rangle` (the paper
+    prints :math:`\langle\alpha^i,\alpha^j\rangle`, a typo) and ``K`` is the
+    Moore-Penrose pseudo-inverse of the momentum matrix (Lemma ``lem:h:pseudo``).
+
+    Dense by nature: O(n^2) memory.  To apply :math:`K_c` to a covector use
+    :func:`velocity`, which is O(n).
+
+    Parameters
+    ----------
+    c : array_like, shape (n, d)
+
+    Returns
+    -------
+    ndarray, shape (n, n)
+        Symmetric, positive semi-definite, with the constant vector in its kernel.
+    """
+    c = as_polygon(c)
+    n = c.shape[0]
+    ell = _lengths(_edges(c))
+    idx = np.arange(1, n + 1)
+    lam = _tail_sums(ell)
+    kap = _tail_sums(idx * ell)
+    lam1, kap1 = lam[0], kap[0]
+    lam_max = lam[np.maximum.outer(np.arange(n), np.arange(n))]
+    K = lam1 * lam_max - np.outer(lam, lam)
+    K += (kap1 / n) * (lam[:, None] + lam[None, :])
+    K -= (lam1 / n) * (kap[:, None] + kap[None, :])
+    K += -(kap1**2) / n**2 + lam1 / n**2 * np.sum(idx**2 * ell)
+    return K
+
+
+def _velocity(ell: np.ndarray, alpha: np.ndarray) -> np.ndarray:
+    r"""Kernel of :func:`velocity`: ``L * D_s^{-1}((D_s^*)^{-1}(alpha - mean)/ds)``."""
+    a = _d_s_adjoint_inverse_over_ds(ell, alpha - alpha.mean(axis=0))
+    return ell.sum() * _d_s_inverse(ell, a)
+
+
+def velocity(c, alpha) -> np.ndarray:
+    r"""Apply the extended cometric: :math:`\check K_c\alpha` (Def. ``def:h:hamiltonian``, Lemma ``lem:h:pseudo``).
+
+    :math:`\check K_c = \iota_1\circ(\check G_c|_{\mathcal P^1_0})^{-1}\circ\iota_1^*`.
+    The mean of ``alpha`` is removed (:math:`\iota_1^*`), then
+    :math:`\check G_c h = \frac1{\ell_c}D_s^*(D_s h\,ds)` is inverted on mean-zero
+    velocities as :math:`h = \ell_c D_s^{-1}\big((D_s^*)^{-1}\alpha / ds\big)`: two
+    cumulative sums, O(n), without forming the ``n x n`` matrix of
+    :func:`extended_cometric`.
+
+    Parameters
+    ----------
+    c : array_like, shape (n, d)
+    alpha : array_like, shape (n, d)
+        Any covector (its sum need not vanish; only its zero-sum part matters).
+
+    Returns
+    -------
+    ndarray, shape (n, d)
+        The mean-zero velocity ``h`` with ``momentum(c, h) == alpha - alpha.mean(0)``;
+        equals ``extended_cometric(c) @ alpha``.
+    """
+    c, alpha = _validated(c, ("alpha", alpha))
+    return _velocity(_lengths(_edges(c)), alpha)

@@ -1,0 +1,227 @@
+r"""Discrete arc-length calculus on closed polygons (Lemma ``lem:p:Ds2``).
+
+A closed polygon with ``n`` vertices in :math:`\mathbb R^d` is an array ``c`` of shape
+``(n, d)``; edge ``i`` runs from vertex ``i`` to vertex ``(i + 1) % n``.  Indices are
+0-based here and 1-based in the paper: the paper's :math:`\ell^i, \lambda^i` are
+``ell[i - 1], lam[i - 1]``.
+
+Vertex arrays (space :math:`\mathcal P^1`, shape ``(n, d)``) hold velocities and
+covectors; edge arrays (space :math:`\mathcal P^0`, shape ``(n, d)``) hold piecewise
+constant fields such as :math:`D_s h`.  Covectors are paired with vectors by the
+Euclidean product (Def. ``def:p:coordinates``).
+
+Every operator costs O(n): the inverses are cumulative sums, no ``n x n`` matrix is
+ever formed.  The public functions validate their input and take the polygon ``c``;
+the underscored kernels take precomputed edge lengths and are used internally.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validation import as_polygon, as_vertex_field
+
+__all__ = [
+    "edge_vectors",
+    "edge_lengths",
+    "curve_length",
+    "tail_sums",
+    "pi_1",
+    "pi_0",
+    "d_s",
+    "d_s_inverse",
+    "times_ds",
+    "divide_ds",
+    "d_s_adjoint",
+    "d_s_adjoint_inverse",
+]
+
+# Relative tolerance for the membership tests of the operators' domains.
+_DOMAIN_RTOL = 1e-8
+
+
+# --------------------------------------------------------------------------- kernels
+def _edges(c: np.ndarray) -> np.ndarray:
+    """Edge vectors ``c[i+1] - c[i]`` (cyclic), shape ``(n, d)``."""
+    e = np.empty_like(c)
+    np.subtract(c[1:], c[:-1], out=e[:-1])
+    np.subtract(c[0], c[-1], out=e[-1])
+    return e
+
+
+def _lengths(e: np.ndarray) -> np.ndarray:
+    return np.sqrt(np.einsum("ij,ij->i", e, e))
+
+
+def _tail_sums(x: np.ndarray) -> np.ndarray:
+    """``out[i] = x[i:].sum(axis=0)`` by one reversed cumulative sum."""
+    return np.cumsum(x[::-1], axis=0)[::-1]
+
+
+def _exclusive_cumsum(x: np.ndarray) -> np.ndarray:
+    """``out[i] = x[:i].sum(axis=0)``; ``out[0] = 0``."""
+    out = np.empty_like(x)
+    out[0] = 0.0
+    np.cumsum(x[:-1], axis=0, out=out[1:])
+    return out
+
+
+def _pi_0(ell: np.ndarray, k: np.ndarray) -> np.ndarray:
+    return k - (ell @ k) / ell.sum()
+
+
+def _d_s(ell: np.ndarray, h: np.ndarray) -> np.ndarray:
+    return _edges(h) / ell[:, None]
+
+
+def _d_s_inverse(ell: np.ndarray, k: np.ndarray) -> np.ndarray:
+    h = _exclusive_cumsum(k * ell[:, None])
+    h -= h.mean(axis=0)
+    return h
+
+
+def _d_s_adjoint(ell: np.ndarray, beta: np.ndarray) -> np.ndarray:
+    b = beta / ell[:, None]
+    return np.roll(b, 1, axis=0) - b
+
+
+def _d_s_adjoint_inverse_over_ds(ell: np.ndarray, alpha: np.ndarray) -> np.ndarray:
+    r"""``((D_s^*)^{-1} alpha / ds)^i = (1/L) sum_j alpha^j lambda^j - sum_{j<=i} alpha^j``.
+
+    Uses :math:`\sum_j \alpha^j\lambda^j = \sum_m \ell^m A^m` with the inclusive
+    cumulative sum :math:`A^m = \sum_{j\le m}\alpha^j`, so the result is
+    :math:`\bar A - A` with the :math:`\ell`-weighted mean :math:`\bar A`.
+    """
+    A = np.cumsum(alpha, axis=0)
+    return (ell @ A) / ell.sum() - A
+
+
+def _check_sum_zero(x: np.ndarray, weights, name: str, space: str) -> None:
+    s = x.sum(axis=0) if weights is None else weights @ x
+    scale = np.abs(x).sum(axis=0) if weights is None else np.abs(weights) @ np.abs(x)
+    if np.any(np.abs(s) > _DOMAIN_RTOL * np.maximum(scale, 1e-300)):
+        what = f"sum_i {name}^i" if weights is None else f"sum_i {name}^i ell^i"
+        raise ValueError(f"{name} must lie in {space} ({what} = 0); got {what} = {s}")
+
+
+# --------------------------------------------------------------------------- public API
+def edge_vectors(c) -> np.ndarray:
+    """Edge vectors :math:`c^{i+1} - c^i` of a closed polygon (Def. ``def:p:piecewise``).
+
+    Parameters
+    ----------
+    c : array_like, shape (n, d)
+
+    Returns
+    -------
+    ndarray, shape (n, d)
+        Row ``i`` is ``c[(i + 1) % n] - c[i]``.
+    """
+    return _edges(as_polygon(c, check_edges=False))
+
+
+def edge_lengths(c) -> np.ndarray:
+    r"""Edge lengths :math:`\ell^i = |c^{i+1} - c^i|` (Def. ``def:p:piecewise``), shape ``(n,)``."""
+    return _lengths(_edges(as_polygon(c, check_edges=False)))
+
+
+def curve_length(c) -> float:
+    r"""Length :math:`\ell_c = \sum_i \ell^i = \lambda^1` of a closed polygon."""
+    return float(edge_lengths(c).sum())
+
+
+def tail_sums(c) -> np.ndarray:
+    r"""The paper's :math:`\lambda^i = \sum_{j \ge i} \ell^j` (Def. ``def:p:piecewise``).
+
+    Returns an array of shape ``(n,)`` with ``lam[i] = ell[i:].sum()`` (0-based), so
+    ``lam[0]`` is the length of the curve.
+    """
+    return _tail_sums(edge_lengths(c))
+
+
+def pi_1(h) -> np.ndarray:
+    r"""The :math:`L^2(d\theta)`-orthogonal projection onto :math:`\mathcal P^1_0` (Lemma ``lem:p:Ds2``).
+
+    :math:`(\pi_1 h)^i = h^i - \frac1n\sum_j h^j`; ``h`` has shape ``(n, d)``.
+    """
+    h = np.asarray(h)
+    if h.ndim != 2:
+        raise ValueError(f"h must have shape (n, d), got {h.shape}")
+    h = as_vertex_field(h, h.shape, "h")
+    return h - h.mean(axis=0)
+
+
+def pi_0(c, k) -> np.ndarray:
+    r"""The :math:`L^2(ds)`-orthogonal projection onto :math:`\mathcal P^0_0` (Lemma ``lem:p:Ds2``).
+
+    :math:`(\pi_0 k)^i = k^i - \frac{1}{\ell_c}\sum_j k^j \ell^j` for an edge array ``k``
+    of shape ``(n, d)``.
+    """
+    c = as_polygon(c)
+    k = as_vertex_field(k, c.shape, "k")
+    return _pi_0(_lengths(_edges(c)), k)
+
+
+def d_s(c, h) -> np.ndarray:
+    r"""Arc-length derivative :math:`(D_s h)^i = (h^{i+1} - h^i)/\ell^i` (Lemma ``lem:p:Ds2``).
+
+    Maps a vertex array ``h`` (shape ``(n, d)``) to an edge array (shape ``(n, d)``).
+    """
+    c = as_polygon(c)
+    h = as_vertex_field(h, c.shape, "h")
+    return _d_s(_lengths(_edges(c)), h)
+
+
+def d_s_inverse(c, k) -> np.ndarray:
+    r"""Inverse of :math:`D_s: \mathcal P^1_0 \to \mathcal P^0_0` (Lemma ``lem:p:Ds2``).
+
+    :math:`(D_s^{-1}k)^i = \sum_{j<i} k^j\ell^j - \frac1n\sum_m\sum_{j<m}k^j\ell^j`
+    (0-based sums here).  ``k`` is an edge array of shape ``(n, d)`` with
+    :math:`\sum_i k^i\ell^i = 0` (the domain :math:`\mathcal P^0_0`); a ``ValueError`` is
+    raised otherwise.  The result is a mean-zero vertex array of shape ``(n, d)``.
+    """
+    c = as_polygon(c)
+    k = as_vertex_field(k, c.shape, "k")
+    ell = _lengths(_edges(c))
+    _check_sum_zero(k, ell, "k", "P^0_0")
+    return _d_s_inverse(ell, k)
+
+
+def times_ds(c, k) -> np.ndarray:
+    r""":math:`(k\,ds)^i = k^i \ell^i`: an edge field as a covector on :math:`\mathcal P^0` (Lemma ``lem:p:Ds2``)."""
+    c = as_polygon(c)
+    k = as_vertex_field(k, c.shape, "k")
+    return k * _lengths(_edges(c))[:, None]
+
+
+def divide_ds(c, beta) -> np.ndarray:
+    r""":math:`(\beta/ds)^i = \beta^i/\ell^i`: the density of an edge covector (Lemma ``lem:p:Ds2``)."""
+    c = as_polygon(c)
+    beta = as_vertex_field(beta, c.shape, "beta")
+    return beta / _lengths(_edges(c))[:, None]
+
+
+def d_s_adjoint(c, beta) -> np.ndarray:
+    r"""Adjoint :math:`(D_s^*\beta)^i = \beta^{i-1}/\ell^{i-1} - \beta^i/\ell^i` (Lemma ``lem:p:Ds2``).
+
+    Maps an edge covector ``beta`` (shape ``(n, d)``) to a vertex covector, so that
+    ``(beta * d_s(c, h)).sum() == (d_s_adjoint(c, beta) * h).sum()`` for every ``h``.
+    """
+    c = as_polygon(c)
+    beta = as_vertex_field(beta, c.shape, "beta")
+    return _d_s_adjoint(_lengths(_edges(c)), beta)
+
+
+def d_s_adjoint_inverse(c, alpha) -> np.ndarray:
+    r"""Inverse of :math:`D_s^*: (\mathcal P^0_0)^* \to (\mathcal P^1_0)^*` (Lemma ``lem:p:Ds2``).
+
+    :math:`((D_s^*)^{-1}\alpha)^i = \big(\frac1{\ell_c}\sum_j\alpha^j\lambda^j - \sum_{j\le i}\alpha^j\big)\ell^i`.
+    ``alpha`` is a vertex covector of shape ``(n, d)`` with zero sum (the domain
+    :math:`(\mathcal P^1_0)^*`); a ``ValueError`` is raised otherwise.  The result is an
+    edge covector with zero sum.
+    """
+    c = as_polygon(c)
+    alpha = as_vertex_field(alpha, c.shape, "alpha")
+    _check_sum_zero(alpha, None, "alpha", "(P^1_0)^*")
+    ell = _lengths(_edges(c))
+    return _d_s_adjoint_inverse_over_ds(ell, alpha) * ell[:, None]

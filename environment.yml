@@ -1,0 +1,22 @@
+# Conda (conda-forge) environment for Binder and conda users; the same
+# dependencies as pyproject.toml, pinned to the versions of constraints.txt
+# (tests/test_packaging.py checks that the three files agree).
+name: curvelib
+channels:
+  - conda-forge
+dependencies:
+  - python=3.11
+  - pip
+  - numpy=2.4.6
+  - scipy=1.17.1
+  - matplotlib=3.11.2
+  - ipywidgets=8.1.9
+  - jupyter-book=1.0.4.post1
+  - ipykernel=7.4.0
+  - pytest=9.2.0
+  - nbval=0.11.0
+  - hypothesis=6.173.2
+  - pyyaml=6.0.4
+  - packaging=26.4
+  - pip:
+      - -e .

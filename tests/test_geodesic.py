@@ -1,0 +1,131 @@
+"""Thm g:geo: the acceleration against the Euler-Lagrange equation; shoot and its conservation laws."""
+
+import numpy as np
+import pytest
+from conftest import dense_momentum_matrix, random_polygon
+
+import curvelib as cl
+
+
+def euler_lagrange_acceleration(c, u, eps=1e-6):
+    """Acceleration from the discrete energy E = G_c(u, u)/2 by central finite differences.
+
+    d/dt (G_c u) = dE/dc  =>  G_c c_tt = dE/dc - (D_c G_c [u]) u, solved on P^1_0 with the
+    Moore-Penrose pseudo-inverse of the dense momentum matrix.
+    """
+    n, d = c.shape
+    grad = np.zeros_like(c)
+    for i in range(n):
+        for k in range(d):
+            step = np.zeros_like(c)
+            step[i, k] = eps
+            grad[i, k] = (cl.metric(c + step, u, u) - cl.metric(c - step, u, u)) / (4 * eps)
+    dG_u = (cl.momentum(c + eps * u, u) - cl.momentum(c - eps * u, u)) / (2 * eps)
+    rhs = grad - dG_u
+    return np.linalg.pinv(dense_momentum_matrix(c)) @ rhs
+
+
+@pytest.mark.parametrize("n,d", [(3, 2), (6, 2), (5, 3), (10, 3)])
+def test_acceleration_is_euler_lagrange(rng, n, d):
+    c = random_polygon(rng, n, d)
+    u = cl.pi_1(rng.normal(size=(n, d)))
+    a = cl.geodesic_acceleration(c, u)
+    ref = euler_lagrange_acceleration(c, u)
+    np.testing.assert_allclose(a, ref, atol=1e-7 * np.abs(ref).max())
+    np.testing.assert_allclose(a.mean(axis=0), 0, atol=1e-12)
+
+
+def test_acceleration_requires_mean_zero(rng):
+    c = random_polygon(rng, 5, 2)
+    u = cl.pi_1(rng.normal(size=(5, 2)))
+    with pytest.raises(ValueError, match="c must have zero mean"):
+        cl.geodesic_acceleration(c + 1.0, u)
+    with pytest.raises(ValueError, match="u must have zero mean"):
+        cl.geodesic_acceleration(c, u + 1.0)
+
+
+def test_acceleration_vanishes_without_velocity(rng):
+    c = random_polygon(rng, 7, 3)
+    np.testing.assert_array_equal(cl.geodesic_acceleration(c, np.zeros_like(c)), 0.0)
+
+
+@pytest.fixture(params=[2, 3])
+def geodesic(request, rng):
+    d = request.param
+    c0 = random_polygon(rng, 9, d)
+    u0 = 0.5 * cl.pi_1(rng.normal(size=(9, d)))
+    t = np.linspace(0, 1.0, 41)
+    return cl.shoot(c0, u0, t), c0, u0
+
+
+def test_shoot_completes_and_shapes(geodesic):
+    res, c0, _ = geodesic
+    assert res.status == "completed" and res.success
+    assert res.c.shape == (41,) + c0.shape == res.u.shape
+    assert res.t.shape == (41,) and res.energy.shape == (41,)
+    assert res.nfev > 0 and res.t_stop == res.t[-1]
+    np.testing.assert_allclose(res.c.mean(axis=1), 0, atol=1e-12)
+
+
+def test_shoot_is_a_solution(geodesic):
+    """c_t = u and u_t = Gamma(u, u) along the output, checked by finite differences in time."""
+    res, _, _ = geodesic
+    dt = res.t[1] - res.t[0]
+    dc = (res.c[2:] - res.c[:-2]) / (2 * dt)
+    np.testing.assert_allclose(dc, res.u[1:-1], atol=5e-3 * np.abs(res.u).max())
+    du = (res.u[2:] - res.u[:-2]) / (2 * dt)
+    acc = np.array([cl.geodesic_acceleration(c, u) for c, u in zip(res.c[1:-1], res.u[1:-1])])
+    np.testing.assert_allclose(du, acc, atol=5e-3 * np.abs(acc).max())
+
+
+def test_shoot_conservation_laws(geodesic):
+    res, _, _ = geodesic
+    E = res.energy
+    np.testing.assert_allclose(E, E[0], rtol=1e-9)
+    np.testing.assert_allclose(cl.energy(res.c, res.u), E, rtol=1e-12)
+    L = cl.angular_momentum(res.c, res.u)
+    np.testing.assert_allclose(L - L[0], 0, atol=1e-9 * np.abs(L).max())
+    np.testing.assert_allclose(cl.linear_momentum(res.c, res.u), 0, atol=1e-12)
+    S = cl.scaling_momentum(res.c, res.u)
+    np.testing.assert_allclose(S, S[0], atol=1e-9 * max(abs(S[0]), np.sqrt(E[0])))
+    # scaling momentum = d/dt log length, and it is constant: log length is affine in t.
+    log_len = np.log([cl.curve_length(c) for c in res.c])
+    np.testing.assert_allclose(log_len, log_len[0] + S[0] * (res.t - res.t[0]), atol=1e-8)
+
+
+def test_shoot_removes_means_and_reports_them(rng):
+    c0 = random_polygon(rng, 6, 2)
+    u0 = cl.pi_1(rng.normal(size=(6, 2)))
+    t = np.linspace(0, 0.5, 5)
+    ref = cl.shoot(c0, u0, t)
+    moved = cl.shoot(c0 + [3.0, -2.0], u0 + [1.0, 1.0], t)
+    np.testing.assert_allclose(moved.c, ref.c, atol=1e-12)
+    np.testing.assert_allclose(moved.centroid, [3.0, -2.0])
+    np.testing.assert_allclose(moved.drift, [1.0, 1.0])
+
+
+def test_shoot_single_time(rng):
+    c0 = random_polygon(rng, 5, 2)
+    res = cl.shoot(c0, np.zeros_like(c0), [0.0])
+    assert res.status == "completed" and res.c.shape == (1, 5, 2)
+
+
+def test_shoot_reports_edge_collapse_without_nans():
+    c0 = np.array([[0, 0], [1, 0], [1, 1], [0, 1.0]])
+    u0 = np.zeros_like(c0)
+    u0[0], u0[1] = [1.0, 0.0], [-1.0, 0.0]  # squeeze edge 0
+    res = cl.shoot(c0, u0, np.linspace(0, 3, 31))
+    assert res.status == "edge_collapse" and not res.success
+    assert "collapsed" in res.message
+    assert 0 < res.t_stop < 3 and res.t[-1] <= res.t_stop
+    assert np.all(np.isfinite(res.c)) and np.all(np.isfinite(res.u))
+    ell = cl.edge_lengths(res.c[-1])
+    assert ell.argmin() == 0
+
+
+def test_shoot_is_time_reversible(rng):
+    c0 = random_polygon(rng, 8, 2)
+    u0 = cl.pi_1(rng.normal(size=(8, 2)))
+    fwd = cl.shoot(c0, u0, [0.0, 0.7])
+    back = cl.shoot(fwd.c[-1], -fwd.u[-1], [0.0, 0.7])
+    np.testing.assert_allclose(back.c[-1], c0 - c0.mean(axis=0), atol=1e-9)

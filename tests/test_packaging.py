@@ -1,0 +1,62 @@
+"""pyproject.toml, environment.yml and constraints.txt describe the same environment."""
+
+import re
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+from packaging.requirements import Requirement
+from packaging.utils import canonicalize_name
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    tomllib = pytest.importorskip("tomli")
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def pyproject_requirements():
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    reqs = [Requirement(r) for r in project["dependencies"]]
+    for extra in project["optional-dependencies"].values():
+        reqs += [Requirement(r) for r in extra]
+    return {canonicalize_name(r.name): r for r in reqs}
+
+
+def conda_pins():
+    env = yaml.safe_load((ROOT / "environment.yml").read_text())
+    pins = {}
+    for dep in env["dependencies"]:
+        if isinstance(dep, str):
+            name, _, version = dep.partition("=")
+            pins[canonicalize_name(name)] = version.lstrip("=")
+    return pins
+
+
+def constraint_pins():
+    pins = {}
+    for line in (ROOT / "constraints.txt").read_text().splitlines():
+        m = re.match(r"^([A-Za-z0-9_.\-]+)==(\S+)$", line.strip())
+        if m:
+            pins[canonicalize_name(m.group(1))] = m.group(2)
+    return pins
+
+
+def test_every_dependency_is_in_environment_yml_with_the_pinned_version():
+    reqs, conda, pip = pyproject_requirements(), conda_pins(), constraint_pins()
+    for name, req in reqs.items():
+        assert name in conda, f"{name} is in pyproject.toml but not in environment.yml"
+        assert name in pip, f"{name} is in pyproject.toml but not pinned in constraints.txt"
+        assert conda[name] == pip[name], f"{name}: environment.yml pins {conda[name]}, constraints.txt {pip[name]}"
+        assert req.specifier.contains(pip[name], prereleases=True), f"{name}=={pip[name]} violates {req}"
+
+
+def test_environment_yml_has_nothing_extra():
+    extra = set(conda_pins()) - set(pyproject_requirements()) - {"python", "pip"}
+    assert not extra, f"environment.yml lists packages that pyproject.toml does not: {sorted(extra)}"
+
+
+def test_jupyter_book_is_version_1():
+    assert constraint_pins()["jupyter-book"].startswith("1.")
