@@ -4,7 +4,7 @@ title: "Solitons of the H¹ metric on curves"
 author: "The curvelib authors"
 copyright: "2026"
 only_build_toc_files: true
-exclude_patterns: [_build, .venv, "**.ipynb_checkpoints", README.md, tests, benchmarks, curvelib, .ci, .github]
+exclude_patterns: [_build, .venv, .pytest_cache, .hypothesis, "**.ipynb_checkpoints", README.md, tests, benchmarks, curvelib, .ci, .github]
 
 execute:
   execute_notebooks: force   # every build runs every notebook

@@ -1,0 +1,92 @@
+r"""Initial conditions of the paper's examples and figures, and subdivision of polygons.
+
+- :func:`self_intersection`: the closed-form geodesic of Example ``ex:selfintersection``
+  (Fig. ``fig:selfintersection``).
+- :func:`self_intersection_8`: the 8-point initial condition of Fig.
+  ``fig:selfintersection4`` and Fig. ``fig:lddmm1``, which the paper does not print (see
+  the docstring for the documented choice).
+- :func:`subdivide`: cut every edge into ``k`` equal pieces.  By total geodesy
+  (Thm ``thm:s:totally``) the geodesic from a subdivided initial condition is the
+  subdivided geodesic.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validation import _as_real_array
+
+__all__ = ["self_intersection", "self_intersection_8", "subdivide"]
+
+
+def self_intersection(t):
+    r"""The 4-point geodesic of Example ``ex:selfintersection`` and its velocity at time ``t``.
+
+    .. math::
+
+        c^1 = -c^3 = (\sin t, 0), \qquad c^2 = -c^4 = (0, \cos t).
+
+    Its acceleration is :math:`c_{tt} = -c`.  It self-intersects at the multiples of
+    :math:`\pi/2` and has winding number :math:`\operatorname{sgn}\sin 2t` otherwise.
+
+    Parameters
+    ----------
+    t : float or array_like, shape (T,)
+
+    Returns
+    -------
+    c, c_t : ndarray, shape (4, 2), or (T, 4, 2) for an array of times
+    """
+    t = _as_real_array(t, "t")
+    s, co = np.sin(t), np.cos(t)
+    z = np.zeros_like(t)
+    c = np.stack([np.stack([s, z], -1), np.stack([z, co], -1), np.stack([-s, z], -1), np.stack([z, -co], -1)], -2)
+    ct = np.stack([np.stack([co, z], -1), np.stack([z, -s], -1), np.stack([-co, z], -1), np.stack([z, s], -1)], -2)
+    return c, ct
+
+
+def self_intersection_8(t0: float = np.pi / 4):
+    r"""The 8-point initial condition used for Figs. ``fig:selfintersection4`` and ``fig:lddmm1``.
+
+    The paper does not print it.  Documented choice: the 4-point example at time ``t0``
+    (default :math:`\pi/4`, where the curve is a square and all landmarks are distinct,
+    as LDDMM requires), subdivided by edge midpoints, positions and velocities alike.
+
+    Returns
+    -------
+    c0, u0 : ndarray, shape (8, 2)
+    """
+    c, ct = self_intersection(t0)
+    return subdivide(c, 2), subdivide(ct, 2)
+
+
+def subdivide(c, k: int):
+    r"""Cut every edge of a closed polygon into ``k`` equal pieces.
+
+    Vertex ``i * k + j`` of the result is :math:`c^i + \frac jk (c^{i+1} - c^i)`,
+    ``j = 0, ..., k - 1``: the same piecewise linear function on a grid ``k`` times
+    finer.  Linear in ``c``, so it applies to velocities as well as positions, and it
+    preserves vertex means (both are the exact :math:`d\theta`-integral).
+
+    Parameters
+    ----------
+    c : array_like, shape (..., n, d)
+        Vertex arrays; leading axes (e.g. time) are kept.
+    k : int
+        Number of pieces per edge, ``k >= 1``; ``k = 2`` inserts the midpoints.
+
+    Returns
+    -------
+    ndarray, shape (..., n * k, d)
+    """
+    if isinstance(k, bool) or not isinstance(k, (int, np.integer)):
+        raise TypeError(f"k must be an integer, got {k!r}")
+    if k < 1:
+        raise ValueError(f"k must be >= 1, got {k}")
+    c = _as_real_array(c, "c")
+    if c.ndim < 2:
+        raise ValueError(f"c must have shape (..., n, d), got {c.shape}")
+    nxt = np.roll(c, -1, axis=-2)
+    s = np.arange(k) / k
+    pieces = c[..., :, None, :] + s[:, None] * (nxt - c)[..., :, None, :]
+    return pieces.reshape(*c.shape[:-2], c.shape[-2] * k, c.shape[-1])

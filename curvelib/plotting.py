@@ -1,0 +1,222 @@
+"""Figures and animations of polygons and geodesics (matplotlib).
+
+- :func:`plot_polygon`: a closed polygon with vertex markers and orientation arrows.
+- :func:`plot_snapshots`: snapshots along a geodesic, one panel per time (the layout of
+  the paper's Figs. ``fig:selfintersection`` and ``fig:selfintersection4``).
+- :func:`plot_momenta`: the point masses :math:`\\alpha^i` of the momentum, drawn at
+  the vertices (Cor. ``cor:s:soliton``).
+- :func:`animate`: a :class:`matplotlib.animation.FuncAnimation` of one or several
+  geodesics side by side; embed it in HTML with ``anim.to_jshtml()`` (no ffmpeg).
+
+A "path" argument is anything with attributes ``t`` (T,) and ``c`` (T, n, 2) (such as
+:class:`curvelib.GeodesicResult`) or a tuple ``(t, c)``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib import animation
+from matplotlib.figure import Figure
+
+__all__ = ["plot_polygon", "update_polygon", "plot_snapshots", "plot_momenta", "animate", "path_arrays"]
+
+
+def path_arrays(path):
+    """Return ``(t, c)`` arrays of a geodesic-like object or a ``(t, c)`` tuple."""
+    if isinstance(path, tuple) and len(path) == 2:
+        t, c = path
+    else:
+        t, c = path.t, path.c
+    t, c = np.asarray(t, dtype=float), np.asarray(c, dtype=float)
+    if c.ndim != 3 or c.shape[0] != t.shape[0] or c.shape[2] < 2:
+        raise ValueError(f"a path needs t of shape (T,) and c of shape (T, n, d >= 2); got {t.shape}, {c.shape}")
+    return t, c
+
+
+def _new_axes(ax):
+    if ax is None:
+        fig = Figure(figsize=(4, 4))
+        ax = fig.add_subplot()
+    return ax
+
+
+def _closed(c):
+    return np.vstack([c, c[:1]])
+
+
+def plot_polygon(c, ax=None, *, color="C0", vertices=True, orientation=True, label=None, lw=1.6, ms=4.5,
+                 first_vertex=True):
+    """Draw a closed planar polygon (the first two coordinates of ``c``, shape ``(n, d)``).
+
+    Vertices are dots (vertex 0 a larger ring if ``first_vertex``), and an arrow at the
+    midpoint of each edge shows the orientation.
+
+    Returns
+    -------
+    dict
+        The artists (``line``, ``vertices``, ``arrows``, ``first``), for :func:`update_polygon`.
+    """
+    ax = _new_axes(ax)
+    c = np.asarray(c, dtype=float)[:, :2]
+    art = {"ax": ax}
+    (art["line"],) = ax.plot(*_closed(c).T, "-", color=color, lw=lw, label=label, zorder=2)
+    if vertices:
+        (art["vertices"],) = ax.plot(*c.T, "o", color=color, ms=ms, zorder=3)
+    if first_vertex:
+        (art["first"],) = ax.plot(*c[0], "o", mfc="none", mec="k", ms=2.2 * ms, zorder=4)
+    if orientation:
+        art["arrows"] = _add_arrows(ax, c, color)
+    ax.set_aspect("equal")
+    return art
+
+
+def _add_arrows(ax, c, color):
+    mid, e = _arrow_data(c)
+    return ax.quiver(mid[:, 0], mid[:, 1], e[:, 0], e[:, 1], color=color, angles="xy", scale_units="xy",
+                     scale=1, width=0.006, headwidth=6, headlength=7, pivot="mid", zorder=3)
+
+
+def _arrow_data(c):
+    e = np.roll(c, -1, axis=0) - c
+    mid = c + 0.5 * e
+    # Short arrows of a common size along each edge direction.
+    size = 0.12 * np.linalg.norm(e, axis=1).mean()
+    norms = np.linalg.norm(e, axis=1, keepdims=True)
+    return mid, size * e / np.where(norms > 0, norms, 1.0)
+
+
+def update_polygon(art, c):
+    """Move the artists returned by :func:`plot_polygon` to the polygon ``c``."""
+    c = np.asarray(c, dtype=float)[:, :2]
+    art["line"].set_data(*_closed(c).T)
+    if "vertices" in art:
+        art["vertices"].set_data(*c.T)
+    if "first" in art:
+        art["first"].set_data([c[0, 0]], [c[0, 1]])
+    if "arrows" in art:
+        arrows = art["arrows"]
+        if arrows.N != len(c):  # the number of vertices changed: quivers cannot be resized
+            color = arrows.get_facecolor()[0]
+            arrows.remove()
+            art["arrows"] = _add_arrows(art["ax"], c, color)
+        else:
+            mid, e = _arrow_data(c)
+            arrows.set_offsets(mid)
+            arrows.set_UVC(e[:, 0], e[:, 1])
+    return art
+
+
+def _limits(c, pad=0.12):
+    lo, hi = c[..., :2].reshape(-1, 2).min(0), c[..., :2].reshape(-1, 2).max(0)
+    centre, half = 0.5 * (lo + hi), 0.5 * (hi - lo).max() * (1 + pad) + 1e-12
+    return (centre[0] - half, centre[0] + half), (centre[1] - half, centre[1] + half)
+
+
+def plot_snapshots(path, times=None, *, count=8, ncols=None, panel_size=1.9, color="C0", title_fmt="t = {:.3g}"):
+    """Snapshots along a geodesic, one panel per time, with common axis limits.
+
+    Parameters
+    ----------
+    path : GeodesicResult or (t, c)
+    times : array_like, optional
+        Times to show (the nearest sampled times are used); default ``count`` evenly spaced.
+    ncols : int, optional
+        Panels per row (default: all in one row up to 8).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    t, c = path_arrays(path)
+    if times is None:
+        idx = np.linspace(0, len(t) - 1, count).round().astype(int)
+    else:
+        idx = np.abs(t[None, :] - np.asarray(times, dtype=float)[:, None]).argmin(axis=1)
+    ncols = ncols or min(len(idx), 8)
+    nrows = -(-len(idx) // ncols)
+    fig = Figure(figsize=(panel_size * ncols, panel_size * nrows + 0.3), layout="constrained")
+    axes = fig.subplots(nrows, ncols, squeeze=False)
+    xlim, ylim = _limits(c)
+    for ax in axes.flat[len(idx):]:
+        ax.set_visible(False)
+    for ax, i in zip(axes.flat, idx):
+        plot_polygon(c[i], ax, color=color)
+        ax.set(xlim=xlim, ylim=ylim, xticks=[], yticks=[])
+        ax.set_title(title_fmt.format(t[i]), fontsize=9)
+    return fig
+
+
+def plot_momenta(c, alpha, ax=None, *, color="C3", scale=None, polygon_color="0.6"):
+    """Draw the momentum's point masses :math:`\\alpha^i` as arrows at the vertices of ``c``.
+
+    ``scale`` converts momentum to length; by default the longest arrow is 0.35 times the
+    mean edge length, so that the polygon stays readable.
+    """
+    ax = _new_axes(ax)
+    c, alpha = np.asarray(c, dtype=float)[:, :2], np.asarray(alpha, dtype=float)[:, :2]
+    plot_polygon(c, ax, color=polygon_color, orientation=False, first_vertex=False)
+    if scale is None:
+        size = np.abs(alpha).max()
+        scale = (0.35 * np.linalg.norm(np.roll(c, -1, 0) - c, axis=1).mean() / size) if size > 0 else 1.0
+    q = ax.quiver(c[:, 0], c[:, 1], scale * alpha[:, 0], scale * alpha[:, 1], color=color, angles="xy",
+                  scale_units="xy", scale=1, width=0.007, zorder=5)
+    return q
+
+
+def animate(paths, *, titles=None, frames=None, interval=60, panel_size=3.2, colors=None, dpi=80, suptitle=None):
+    """Animate one or several geodesics side by side.
+
+    Parameters
+    ----------
+    paths : path or list of paths
+        Each a :class:`curvelib.GeodesicResult`-like object or ``(t, c)``; all are shown on
+        the same frames (the frame index runs over the first path's samples; the others use
+        their nearest sample in time).
+    frames : int, optional
+        Number of frames (default: every sample of the first path, at most 120).
+    interval : int
+        Milliseconds between frames.
+    dpi : int
+        Resolution of the frames; with ``to_jshtml()`` the HTML size is roughly
+        ``frames * (panel_size * dpi)**2 * 0.1`` bytes, well inside matplotlib's embed limit
+        for the defaults.
+
+    Returns
+    -------
+    matplotlib.animation.FuncAnimation
+        ``anim.to_jshtml()`` gives an HTML player with play/step/scrub controls.
+    """
+    if hasattr(paths, "c") or (isinstance(paths, tuple) and len(paths) == 2 and np.ndim(paths[0]) == 1):
+        paths = [paths]
+    arrays = [path_arrays(p) for p in paths]
+    titles = titles or [None] * len(arrays)
+    colors = colors or [f"C{i}" for i in range(len(arrays))]
+    t0 = arrays[0][0]
+    count = min(len(t0), 120) if frames is None else int(frames)
+    frame_times = np.linspace(t0[0], t0[-1], count)
+    fig = Figure(figsize=(panel_size * len(arrays), panel_size + 0.35), dpi=dpi, layout="constrained")
+    axes = fig.subplots(1, len(arrays), squeeze=False)[0]
+    arts, stamp = [], []
+    for ax, (t, c), title, color in zip(axes, arrays, titles, colors):
+        xlim, ylim = _limits(c)
+        art = plot_polygon(c[0], ax, color=color)
+        ax.set(xlim=xlim, ylim=ylim, xticks=[], yticks=[])
+        if title:
+            ax.set_title(title, fontsize=10)
+        arts.append(art)
+        stamp.append(ax.text(0.02, 0.97, "", transform=ax.transAxes, va="top", fontsize=9))
+    if suptitle:
+        fig.suptitle(suptitle)
+
+    def draw(k):
+        out = []
+        for art, txt, (t, c) in zip(arts, stamp, arrays):
+            i = int(np.abs(t - frame_times[k]).argmin())
+            update_polygon(art, c[i])
+            txt.set_text(f"t = {t[i]:.2f}")
+            out += [art["line"], txt]
+        return out
+
+    anim = animation.FuncAnimation(fig, draw, frames=count, interval=interval, blit=False)
+    anim._curvelib_figure = fig  # keep a reference: the Figure is not managed by pyplot
+    return anim

@@ -1,0 +1,81 @@
+r"""Momenta of polygons are sums of point masses (Lemma ``lem:s:mom``, Cor. ``cor:s:soliton``).
+
+For a piecewise linear velocity ``h`` on a polygon ``c``, the momentum
+:math:`\check G_c(h) = -\frac1{\ell_c}D_s^2(h\,ds)` is the distribution
+:math:`\sum_i\langle\alpha^i,\delta_{\theta^i}\rangle` with :math:`\alpha = ` ``momentum(c, h)``.
+:func:`pair_momentum` evaluates :math:`\check G_c(h)(k) = G_c(h, k)` for a *smooth* test
+field ``k`` from the integral of Def. ``def:m:metric`` by Gauss-Legendre quadrature on
+each edge, independently of the point-mass formula, so that the two can be compared.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validation import as_polygon, as_vertex_field
+from .metric import momentum
+from .operators import _edges, _lengths
+
+__all__ = ["grid", "point_masses", "pair_momentum"]
+
+
+def grid(n: int) -> np.ndarray:
+    r"""The uniform grid :math:`\theta^i = 2\pi i/n`, ``i = 0, ..., n - 1`` (Def. ``def:p:piecewise``)."""
+    return 2 * np.pi * np.arange(n) / n
+
+
+def point_masses(c, h):
+    r"""Positions and weights of the point masses of the momentum (Cor. ``cor:s:soliton``).
+
+    Returns
+    -------
+    theta : ndarray, shape (n,)
+        The grid points :math:`\theta^i` (the vertices; they are carried along the flow).
+    alpha : ndarray, shape (n, d)
+        The weights :math:`\alpha^i` = ``momentum(c, h)``.
+    """
+    c = as_polygon(c)
+    return grid(len(c)), momentum(c, h)
+
+
+def pair_momentum(c, h, k_theta, order: int = 10) -> float:
+    r"""The momentum of ``h`` applied to a smooth test field: :math:`G_c(h, k)` by quadrature.
+
+    .. math::
+
+        G_c(h,k) = \frac1{\ell_c}\int_{S^1}\frac{\langle h_\theta, k_\theta\rangle}{|c_\theta|}\,d\theta
+                 = \frac1{\ell_c}\sum_i \frac{1}{\ell^i}\Big\langle h^{i+1}-h^i, \int_{\theta^i}^{\theta^{i+1}} k_\theta\,d\theta\Big\rangle
+
+    with the inner integrals computed by ``order``-point Gauss-Legendre quadrature.
+
+    Parameters
+    ----------
+    c, h : array_like, shape (n, d)
+        Polygon and piecewise linear velocity.
+    k_theta : callable
+        The derivative :math:`k_\theta` of a smooth :math:`2\pi`-periodic test field
+        ``k``, mapping angles of shape ``(m,)`` to values of shape ``(m, d)``.  The point-mass
+        formula predicts ``pair_momentum(c, h, k_theta) == (alpha * k(grid(n))).sum()``.
+    order : int
+        Gauss-Legendre points per edge.
+
+    Returns
+    -------
+    float
+    """
+    c = as_polygon(c)
+    h = as_vertex_field(h, c.shape, "h")
+    if not callable(k_theta):
+        raise TypeError(f"k_theta must be a callable of theta, got {type(k_theta).__name__}")
+    n, d = c.shape
+    nodes, weights = np.polynomial.legendre.leggauss(order)
+    th = 2 * np.pi * np.arange(n + 1) / n  # grid points including theta^n = 2 pi
+    half = 0.5 * (th[1:] - th[:-1])
+    mid = 0.5 * (th[1:] + th[:-1])
+    theta = (mid[:, None] + half[:, None] * nodes).ravel()
+    values = np.asarray(k_theta(theta), dtype=float)
+    if values.shape != (theta.size, d):
+        raise ValueError(f"k_theta must return shape (m, {d}) for m angles, got {values.shape}")
+    integral = np.einsum("q,iqd->id", weights, values.reshape(n, order, d)) * half[:, None]
+    ell = _lengths(_edges(c))
+    return float(np.einsum("id,id,i->", _edges(h), integral, 1 / ell) / ell.sum())
