@@ -116,7 +116,8 @@ def geodesic_acceleration(c, u) -> np.ndarray:
     u = as_vertex_field(u, c.shape, "u")
     scale = float(np.abs(c).max())
     _check_mean_zero(c, "c", scale)
-    _check_mean_zero(u, "u", float(np.abs(u).max()))
+    # Means below 1e-10 * max(|u|, 1e-4 |c|) count as round-off (e.g. u = pi_1 of a constant).
+    _check_mean_zero(u, "u", max(float(np.abs(u).max()), 1e-4 * scale))
     acc, _ = _acceleration_cm(np.ascontiguousarray(c.T), np.ascontiguousarray(u.T))
     return acc.T.copy()
 

@@ -1,0 +1,64 @@
+"""Plots, animations and the explorer widget, driven headlessly (no browser)."""
+
+import numpy as np
+import pytest
+
+import curvelib as cl
+from curvelib.plotting import animate, plot_momenta, plot_polygon, plot_snapshots, update_polygon
+from curvelib.widgets import GeodesicExplorer
+
+
+def test_plot_polygon_and_update():
+    c, _ = cl.self_intersection(0.5)
+    art = plot_polygon(c)
+    np.testing.assert_allclose(art["line"].get_xydata(), np.vstack([c, c[:1]]))
+    assert art["arrows"].N == 4
+    c2 = cl.subdivide(c, 2)
+    update_polygon(art, c2)
+    np.testing.assert_allclose(art["line"].get_xydata(), np.vstack([c2, c2[:1]]))
+    assert art["arrows"].N == 8
+
+
+def test_snapshots_and_momenta():
+    g = cl.shoot(*cl.self_intersection(0.0), np.linspace(0, np.pi, 9))
+    fig = plot_snapshots(g, [0, np.pi / 2, np.pi], ncols=2)
+    visible = [ax for ax in fig.axes if ax.get_visible()]
+    assert len(visible) == 3
+    np.testing.assert_allclose(visible[1].lines[0].get_xydata()[:4], g.c[4], atol=1e-12)
+    q = plot_momenta(g.c[2], cl.momentum(g.c[2], g.u[2]))
+    assert q.N == 4
+
+
+def test_animation_frames_change_and_embed():
+    g = cl.shoot(*cl.self_intersection(0.0), np.linspace(0, np.pi, 41))
+    anim = animate([g, (g.t, 2 * g.c)], titles=["a", "b"], frames=10)
+    line = anim._curvelib_figure.axes[0].lines[0]
+    anim._func(0)
+    first = line.get_xydata().copy()
+    anim._func(5)
+    assert not np.allclose(first, line.get_xydata())
+    html = anim.to_jshtml()
+    assert "anim_step_forward" in html.replace("-", "_") or "Step" in html or "step" in html
+    assert len(html) < 20e6  # matplotlib's default embed limit (MB)
+
+
+def test_explorer_headless():
+    c0, u0 = cl.self_intersection(0.0)
+    ex = GeodesicExplorer(c0, u0, n_times=41, reference=lambda t, s, k: cl.subdivide(cl.self_intersection(s * t)[0], k))
+    line = ex.art["line"]
+    before = line.get_xydata().copy()
+    ex.time.value = 1.0
+    after = line.get_xydata()
+    assert not np.allclose(before, after)
+    t_shown, c_shown = ex.current_polygon()
+    np.testing.assert_allclose(after[:4], c_shown)
+    np.testing.assert_allclose(c_shown, cl.self_intersection(t_shown)[0], atol=1e-8)
+    # the dashed reference follows the closed form
+    np.testing.assert_allclose(ex._ref_line.get_xydata()[:4], c_shown, atol=1e-8)
+    e1 = ex.geodesic.energy[0]
+    ex.scale.value = 0.5
+    assert ex.geodesic.energy[0] == pytest.approx(0.25 * e1, rel=1e-10)
+    ex.points.value = 3
+    assert ex.geodesic.c.shape[1] == 12 and ex.art["arrows"].N == 12
+    assert "n = 12 points" in ex.status.value
+    assert ex.widget.children
