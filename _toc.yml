@@ -5,6 +5,10 @@ parts:
   - caption: Solitons (Section 4)
     chapters:
       - file: book/self_intersection
+  - caption: Landmark spaces (Section 6)
+    chapters:
+      - file: book/kernels
+      - file: book/lddmm
   - caption: Reference
     chapters:
       - file: book/api

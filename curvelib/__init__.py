@@ -40,3 +40,16 @@ __all__ = [
     "linear_momentum", "metric", "momentum", "pi_0", "pi_1", "scaling_momentum", "shoot",
     "shoot_hamiltonian", "tail_sums", "times_ds", "velocity",
 ]
+
+from .lddmm import (  # noqa: E402
+    LDDMMResult,
+    gaussian_kernel,
+    lddmm_gradient,
+    lddmm_hamiltonian,
+    lddmm_shoot,
+    min_pairwise_distance,
+    momentum_from_velocity,
+)
+
+__all__ += ["LDDMMResult", "gaussian_kernel", "lddmm_gradient", "lddmm_hamiltonian", "lddmm_shoot",
+            "min_pairwise_distance", "momentum_from_velocity"]

@@ -88,7 +88,7 @@ def as_times(t, name: str = "t") -> np.ndarray:
 
 def as_positive_scalar(x, name: str) -> float:
     """Validate a finite, strictly positive real scalar."""
-    if isinstance(x, (bool, np.bool_)) or not np.isscalar(x) or np.iscomplexobj(x):
+    if isinstance(x, (bool, np.bool_, str, bytes)) or not np.isscalar(x) or np.iscomplexobj(x):
         raise TypeError(f"{name} must be a real number, got {x!r}")
     try:
         val = float(x)

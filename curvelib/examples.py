@@ -16,7 +16,7 @@ import numpy as np
 
 from ._validation import _as_real_array
 
-__all__ = ["self_intersection", "self_intersection_8", "subdivide"]
+__all__ = ["self_intersection", "self_intersection_8", "subdivide", "peanut", "equilateral_polygon"]
 
 
 def self_intersection(t):
@@ -90,3 +90,66 @@ def subdivide(c, k: int):
     s = np.arange(k) / k
     pieces = c[..., :, None, :] + s[:, None] * (nxt - c)[..., :, None, :]
     return pieces.reshape(*c.shape[:-2], c.shape[-2] * k, c.shape[-1])
+
+
+def peanut(theta, pinch=0.85):
+    r"""A smooth closed curve with a neck: :math:`(2\cos\theta,\ \sin\theta\,(1 - p\sin^2\theta))`.
+
+    For ``pinch`` :math:`p` close to 1 the points at :math:`\theta=\pi/2` and
+    :math:`3\pi/2` are close in space (distance :math:`2(1-p)`) but half the curve apart
+    along it: the landmark of Fig. ``fig:kernels3``.  ``pinch = 0`` is an ellipse.
+
+    Returns an array of shape ``(len(theta), 2)``.
+    """
+    theta = _as_real_array(theta, "theta")
+    s = np.sin(theta)
+    return np.stack([2 * np.cos(theta), s * (1 - pinch * s**2)], axis=-1)
+
+
+def equilateral_polygon(points, n: int, edge_length=None, start: int = 0):
+    r"""Inscribe a closed polygon with ``n`` equal edges in a densely sampled closed curve.
+
+    Walks along the polyline ``points`` (shape ``(N, d)``, closed, ``N >> n``) from
+    ``points[start]`` in steps of equal chord length ``h``, with ``h`` found by Brent's
+    method so that the ``n``-th step lands back on the start.  All ``n`` edges of the
+    result have length ``h`` to ~1e-12 relative; the polygon is then scaled so that they
+    have length ``edge_length`` (if given).  Since the :math:`H^1` cometric depends only on
+    edge lengths (Lemma ``lem:l:cometrics``), all such polygons share the same :math:`K(q)`.
+
+    Returns
+    -------
+    ndarray, shape (n, d)
+    """
+    from scipy.optimize import brentq
+
+    P = np.roll(_as_real_array(points, "points"), -start, axis=0)
+    N = len(P)
+    if n < 3 or N < 4 * n:
+        raise ValueError(f"need n >= 3 and at least 4 n curve points, got n = {n}, {N} points")
+    seg = np.roll(P, -1, axis=0) - P
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(seg, axis=1))])
+    total = arc[-1]
+    P2 = np.vstack([P, P, P[:1]])  # walk past the end at most once
+    arc2 = np.concatenate([arc[:-1], total + arc])
+
+    def walk(h):
+        x, idx, s = P2[0], 0, 0.0
+        verts = [x]
+        for _ in range(n):
+            dist = np.linalg.norm(P2[idx + 1:] - x, axis=1)
+            j = idx + 1 + int(np.argmax(dist >= h))
+            a, b = P2[j - 1], P2[j]
+            e, f = b - a, a - x
+            # |f + tau e| = h, the root in [0, 1]
+            A, B, C = e @ e, 2 * (e @ f), f @ f - h * h
+            tau = (-B + np.sqrt(max(B * B - 4 * A * C, 0.0))) / (2 * A)
+            x = a + tau * e
+            idx, s = j - 1, arc2[j - 1] + tau * np.sqrt(A)
+            verts.append(x)
+        return np.array(verts), s
+
+    h = brentq(lambda h: walk(h)[1] - total, 0.3 * total / n, total / n, xtol=1e-15 * total, rtol=1e-15, maxiter=200)
+    verts = walk(h)[0][:-1]
+    if edge_length is not None:
+        verts = verts * (float(edge_length) / h)
+    return verts

@@ -1,35 +1,87 @@
-"""Interactive explorers (ipywidgets) for geodesics of polygons.
+"""Interactive explorers (ipywidgets) for geodesics of polygons and for kernels.
 
-:class:`GeodesicExplorer` shoots a geodesic from an initial condition, with sliders for
-the time, a scale of the initial velocity, and the number of subdivision points; it
-recomputes by :func:`curvelib.shoot` when the velocity or the subdivision changes and
-only redraws when the time moves.  It works without a browser: set the sliders' values
-and read the figure's artists (this is how the tests drive it).
+Every explorer owns a matplotlib figure, a few sliders and an ``Output`` widget.
+Parameter sliders trigger a recomputation (shooting), the time slider only moves the
+artists.  They work without a browser: set the sliders' ``value`` and read the figure's
+artists (this is how the tests drive them).
+
+- :class:`GeodesicExplorer`: time, initial-velocity scale, number of subdivision points.
+- :class:`LDDMMExplorer`: the Gaussian LDDMM geodesic beside the :math:`H^1` one; kernel
+  width and time.
+- :class:`KernelExplorer`: the :math:`H^1` and Gaussian kernel weights of a folded
+  landmark; kernel width and fold.
 """
 
 from __future__ import annotations
 
-import numpy as np
 import ipywidgets as widgets
+import numpy as np
 from IPython.display import display
 from matplotlib.figure import Figure
 
-from .examples import subdivide
+from .examples import equilateral_polygon, peanut, subdivide
 from .geodesic import shoot
+from .lddmm import gaussian_kernel, lddmm_shoot, momentum_from_velocity
+from .metric import extended_cometric
 from .plotting import _limits, plot_polygon, update_polygon
 
-__all__ = ["GeodesicExplorer"]
+__all__ = ["GeodesicExplorer", "LDDMMExplorer", "KernelExplorer"]
 
 
-class GeodesicExplorer:
-    """Explore the geodesic from ``(c0, u0)`` (both ``(n, 2)``) over ``[0, t_max]``.
+class _Explorer:
+    """Shared machinery: parameter widgets, status line, figure in an Output widget."""
+
+    def __init__(self, params, figsize):
+        self.params = params
+        self.status = widgets.HTML()
+        self.output = widgets.Output()
+        self.figure = Figure(figsize=figsize, dpi=90, layout="constrained")
+        for w in params:
+            w.observe(lambda _change, w=w: self._on_change(w), names="value")
+
+    def _on_change(self, w):
+        if w is not getattr(self, "time", None):
+            self.recompute()
+        self.redraw()
+
+    @property
+    def widget(self):
+        """The explorer as one ipywidgets box (sliders above the figure)."""
+        return widgets.VBox([widgets.HBox(self.params), self.status, self.output])
+
+    def _ipython_display_(self):
+        display(self.widget)
+
+    def _show(self):
+        self.output.clear_output(wait=True)
+        with self.output:
+            display(self.figure)
+
+    def recompute(self):  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def redraw(self):  # pragma: no cover - abstract
+        raise NotImplementedError
+
+
+def _time_slider(t_max, n_times):
+    return widgets.FloatSlider(value=0.0, min=0.0, max=float(t_max), step=float(t_max) / (n_times - 1),
+                               description="time t", continuous_update=True, readout_format=".2f")
+
+
+def _frame(path, t):
+    i = int(np.abs(path.t - t).argmin())
+    return path.t[i], path.c[i]
+
+
+class GeodesicExplorer(_Explorer):
+    """Explore the geodesic from ``(c0, u0)`` (both ``(n, d)``) over ``[0, t_max]``.
 
     Parameters
     ----------
     c0, u0 : array_like, shape (n, d)
-        Initial polygon and velocity (only the first two coordinates are drawn).
+        Initial polygon and velocity (the first two coordinates are drawn).
     t_max : float
-        Length of the time interval.
     n_times : int
         Number of sampled times (the time slider snaps to them).
     subdivisions : sequence of int
@@ -41,7 +93,6 @@ class GeodesicExplorer:
     Attributes
     ----------
     time, scale, points : ipywidgets sliders
-    figure : matplotlib.figure.Figure
     geodesic : curvelib.GeodesicResult
         The current geodesic (recomputed when ``scale`` or ``points`` change).
     """
@@ -49,53 +100,31 @@ class GeodesicExplorer:
     def __init__(self, c0, u0, *, t_max=2 * np.pi, n_times=161, subdivisions=(1, 2, 3, 4), reference=None,
                  scale_range=(0.0, 2.0)):
         self.c0, self.u0 = np.asarray(c0, dtype=float), np.asarray(u0, dtype=float)
-        n = len(self.c0)
         self.times = np.linspace(0.0, float(t_max), int(n_times))
         self.reference = reference
-        self.time = widgets.FloatSlider(value=0.0, min=0.0, max=float(t_max), step=self.times[1] - self.times[0],
-                                        description="time t", continuous_update=True, readout_format=".2f")
+        n = len(self.c0)
+        self.time = _time_slider(t_max, n_times)
         self.scale = widgets.FloatSlider(value=1.0, min=scale_range[0], max=scale_range[1], step=0.05,
                                          description="velocity ×", continuous_update=False)
         self.points = widgets.SelectionSlider(options=[(str(n * k), k) for k in subdivisions], value=subdivisions[0],
                                               description="points", continuous_update=False)
-        self.status = widgets.HTML()
-        self.output = widgets.Output()
-        self.figure = Figure(figsize=(4.2, 4.2), dpi=90, layout="constrained")
+        super().__init__([self.time, self.scale, self.points], (4.2, 4.2))
         self.ax = self.figure.add_subplot()
         self.recompute()
         xlim, ylim = _limits(self.geodesic.c)
         self.ax.set(xlim=xlim, ylim=ylim)
-        self._ref_line = None
-        if reference is not None:
-            (self._ref_line,) = self.ax.plot([], [], "--", color="0.5", lw=1, label="reference")
+        self._ref_line = self.ax.plot([], [], "--", color="0.5", lw=1)[0] if reference is not None else None
         self.art = plot_polygon(self.geodesic.c[0], self.ax)
-        self.time.observe(lambda _change: self.redraw(), names="value")
-        self.scale.observe(lambda _change: self._recompute_and_redraw(), names="value")
-        self.points.observe(lambda _change: self._recompute_and_redraw(), names="value")
         self.redraw()
-
-    @property
-    def widget(self):
-        """The explorer as one ipywidgets box (sliders above the figure)."""
-        return widgets.VBox([widgets.HBox([self.time, self.scale, self.points]), self.status, self.output])
-
-    def _ipython_display_(self):
-        display(self.widget)
 
     def recompute(self):
         """Shoot the geodesic for the current velocity scale and subdivision."""
         k = self.points.value
         self.geodesic = shoot(subdivide(self.c0, k), self.scale.value * subdivide(self.u0, k), self.times)
 
-    def _recompute_and_redraw(self):
-        self.recompute()
-        self.redraw()
-
     def current_polygon(self):
-        """The polygon drawn now: the sample of the geodesic nearest to the time slider."""
-        g = self.geodesic
-        i = int(np.abs(g.t - self.time.value).argmin())
-        return g.t[i], g.c[i]
+        """``(t, c)``: the sample of the geodesic nearest to the time slider."""
+        return _frame(self.geodesic, self.time.value)
 
     def redraw(self):
         """Move the artists to the current time and refresh the output."""
@@ -107,6 +136,85 @@ class GeodesicExplorer:
         g = self.geodesic
         note = "" if g.success else f" — stopped: {g.message}"
         self.status.value = f"n = {len(c)} points, t = {t:.2f}, energy = {g.energy[0]:.4g}{note}"
-        self.output.clear_output(wait=True)
-        with self.output:
-            display(self.figure)
+        self._show()
+
+
+class LDDMMExplorer(_Explorer):
+    """The Gaussian LDDMM geodesic (left) beside the :math:`H^1` geodesic (right) from ``(q0, v0)``.
+
+    The kernel width slider ``sigma`` re-shoots the LDDMM geodesic (initial momentum
+    :math:`p_0 = K^H(q_0)^{-1}v_0`); the time slider moves both.
+    """
+
+    def __init__(self, q0, v0, *, t_max=np.pi, n_times=121, sigma=1.0, sigma_range=(0.3, 2.0), rtol=1e-8):
+        self.q0, self.v0 = np.asarray(q0, dtype=float), np.asarray(v0, dtype=float)
+        self.times = np.linspace(0.0, float(t_max), int(n_times))
+        self.rtol = rtol
+        self.time = _time_slider(t_max, n_times)
+        self.sigma = widgets.FloatSlider(value=sigma, min=sigma_range[0], max=sigma_range[1], step=0.05,
+                                         description="kernel σ", continuous_update=False)
+        super().__init__([self.time, self.sigma], (7.6, 3.9))
+        self.axes = self.figure.subplots(1, 2)
+        self.h1 = shoot(self.q0, self.v0, self.times)
+        self.recompute()
+        xlim, ylim = _limits(np.concatenate([self.h1.c, self.lddmm.q]))
+        self.art = []
+        for ax, path, title, color in zip(self.axes, (self.lddmm, self.h1), ("LDDMM (Gaussian)", "H¹"), ("C2", "C1")):
+            ax.set(xlim=xlim, ylim=ylim, xticks=[], yticks=[], title=title)
+            self.art.append(plot_polygon(path.c[0], ax, color=color))
+        self.redraw()
+
+    def recompute(self):
+        """Shoot the LDDMM geodesic for the current kernel width."""
+        p0 = momentum_from_velocity(self.q0, self.v0, self.sigma.value)
+        self.lddmm = lddmm_shoot(self.q0, p0, self.times, self.sigma.value, rtol=self.rtol, atol=1e-3 * self.rtol)
+
+    def redraw(self):
+        t = self.time.value
+        for art, path in zip(self.art, (self.lddmm, self.h1)):
+            update_polygon(art, _frame(path, t)[1])
+        q = _frame(self.lddmm, t)[1]
+        gap = np.sqrt(np.sum((q[:, None] - q[None]) ** 2, -1) + np.diag(np.full(len(q), np.inf))).min()
+        self.status.value = f"σ = {self.sigma.value:.2f}, t = {t:.2f}: closest LDDMM landmarks {gap:.3g} apart"
+        self._show()
+
+
+class KernelExplorer(_Explorer):
+    """Heatmaps of the :math:`H^1` weights :math:`K_{ij}(q)` and Gaussian weights at a folded landmark.
+
+    The landmark is an equilateral ``n``-gon inscribed in :func:`curvelib.examples.peanut`
+    with the chosen ``fold`` (pinch) and edge length ``edge_length``: all folds share the same
+    edge lengths, hence the same :math:`H^1` weights, while the Gaussian weights see the fold.
+    """
+
+    def __init__(self, n=40, *, edge_length=0.3, fold=0.85, sigma=1.0, samples=8000):
+        self.n, self.edge_length, self.samples = n, edge_length, samples
+        self.fold = widgets.FloatSlider(value=fold, min=0.0, max=0.9, step=0.05, description="fold",
+                                        continuous_update=False)
+        self.sigma = widgets.FloatSlider(value=sigma, min=0.2, max=3.0, step=0.1, description="kernel σ",
+                                         continuous_update=False)
+        super().__init__([self.fold, self.sigma], (9.5, 3.2))
+        self.axes = self.figure.subplots(1, 3)
+        self.recompute()
+        self.images = [self.axes[0].imshow(self.h1_weights, cmap="Greys"),
+                       self.axes[1].imshow(self.gaussian_weights, cmap="Greys", vmin=0, vmax=1)]
+        self.axes[0].set_title("H¹ weights K_ij(q)")
+        self.axes[1].set_title("Gaussian weights")
+        self.curve_art = plot_polygon(self.q, self.axes[2], orientation=False, first_vertex=False)
+        self.axes[2].set(xlim=(-2.6, 2.6), ylim=(-2.6, 2.6), xticks=[], yticks=[], title="landmark q")
+        self.redraw()
+
+    def recompute(self):
+        theta = np.linspace(0, 2 * np.pi, self.samples, endpoint=False)
+        self.q = equilateral_polygon(peanut(theta, self.fold.value), self.n, edge_length=self.edge_length)
+        self.q -= self.q.mean(axis=0)
+        self.h1_weights = extended_cometric(self.q)
+        self.gaussian_weights = gaussian_kernel(self.q, self.sigma.value)
+
+    def redraw(self):
+        self.images[0].set_data(self.h1_weights)
+        self.images[0].set_clim(self.h1_weights.min(), self.h1_weights.max())
+        self.images[1].set_data(self.gaussian_weights)
+        update_polygon(self.curve_art, self.q)
+        self.status.value = f"fold = {self.fold.value:.2f}, σ = {self.sigma.value:.1f}, n = {self.n}"
+        self._show()

@@ -1,0 +1,151 @@
+"""Benchmarks of curvelib's O(n) kernels against direct transcriptions and dense formulas.
+
+Run with ``make bench`` (or ``.venv/bin/python benchmarks/run.py [--quick]``).  Every line
+prints the figure, the baseline measured in the same run, and their ratio; times are the
+median of several repetitions.  The baselines live here, not in the library.
+"""
+
+from __future__ import annotations
+
+import argparse
+import io
+import time
+
+import numpy as np
+
+import curvelib as cl
+from curvelib.geodesic import _acceleration_cm
+
+
+def median_time(fn, repeat=7, number=1):
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        for _ in range(number):
+            fn()
+        times.append((time.perf_counter() - t0) / number)
+    return float(np.median(times))
+
+
+def baseline_acceleration(c, u):
+    """Direct numpy transcription of Thm g:geo: (n, d) edges, one temporary per term, cumsum."""
+    d = c.shape[1]
+    e = np.roll(c, -1, axis=0) - c
+    du = np.roll(u, -1, axis=0) - u
+    ell = np.linalg.norm(e, axis=1)
+    L = ell.sum()
+    g_cu = np.sum(np.sum(du * e, axis=1) / ell) / L
+    g_uu = np.sum(np.sum(du * du, axis=1) / ell) / L
+    w = (np.sum(e * du, axis=1) / ell**3)[:, None] * du - 0.5 * (np.sum(du * du, axis=1) / ell**3)[:, None] * e
+    pw = w - (w * ell[:, None]).sum(axis=0) / L
+    k = pw * ell[:, None]
+    S = np.concatenate([np.zeros((1, d)), np.cumsum(k, axis=0)[:-1]])
+    S -= S.mean(axis=0)
+    return g_cu * u - 0.5 * g_uu * c + S
+
+
+def smooth_curve(n, d=2):
+    th = 2 * np.pi * np.arange(n) / n
+    c = np.zeros((n, d))
+    c[:, 0] = np.cos(th) + 0.3 * np.cos(3 * th)
+    c[:, 1] = np.sin(th) + 0.2 * np.sin(2 * th)
+    u = np.zeros((n, d))
+    u[:, 0] = 0.4 * np.sin(2 * th)
+    u[:, 1] = 0.3 * np.cos(3 * th)
+    return c - c.mean(0), u - u.mean(0)
+
+
+def bench_acceleration(sizes):
+    print("\n## geodesic_acceleration (Thm g:geo), d = 2")
+    print(f"{'n':>9} {'curvelib ms':>12} {'ns/vertex':>10} {'baseline ms':>12} {'ratio':>7} {'kernel ns/vertex':>17}")
+    rows = []
+    for n in sizes:
+        c, u = smooth_curve(n)
+        ccm, ucm = np.ascontiguousarray(c.T), np.ascontiguousarray(u.T)
+        np.testing.assert_allclose(_acceleration_cm(ccm, ucm)[0].T, baseline_acceleration(c, u), rtol=1e-9, atol=1e-9)
+        rep = 5 if n >= 10**6 else 15
+        t_api = median_time(lambda: cl.geodesic_acceleration(c, u), repeat=rep)
+        t_kernel = median_time(lambda: _acceleration_cm(ccm, ucm), repeat=rep)
+        t_base = median_time(lambda: baseline_acceleration(c, u), repeat=rep)
+        rows.append((n, t_kernel, t_base))
+        print(f"{n:>9} {1e3 * t_api:>12.3f} {1e9 * t_api / n:>10.1f} {1e3 * t_base:>12.3f} {t_base / t_kernel:>7.2f}"
+              f" {1e9 * t_kernel / n:>17.1f}")
+    ns, tk, tb = np.array(rows).T
+    slope = np.polyfit(np.log(ns), np.log(tk), 1)[0]
+    slope_b = np.polyfit(np.log(ns), np.log(tb), 1)[0]
+    print(f"fitted exponent of the kernel (time ~ n^p): p = {slope:.3f}; baseline p = {slope_b:.3f}")
+    # Memory-traffic floor: the kernel must read c and u and write the result (3 * 2 doubles per vertex).
+    bw = measure_bandwidth()
+    floor = 48 / bw * 1e9
+    print(f"memory bandwidth (numpy copy) ~ {bw / 1e9:.1f} GB/s: reading c, u and writing the result "
+          f"takes >= {floor:.2f} ns/vertex; the kernel at n = {int(ns[-1])} is {1e9 * tk[-1] / ns[-1] / floor:.0f}x that floor")
+    print("(ratio = baseline / coordinate-major kernel as used inside shoot; the API column adds the (n, d) -> (d, n) copies)")
+
+
+def measure_bandwidth(n=2 * 10**7):
+    a = np.ones(n)
+    b = np.empty(n)
+    t = median_time(lambda: np.copyto(b, a), repeat=5)
+    return 2 * a.nbytes / t
+
+
+def bench_velocity(n=4096):
+    print("\n## velocity (extended cometric applied to a covector), d = 2")
+    rng = np.random.default_rng(0)
+    c, _ = smooth_curve(n)
+    alpha = rng.normal(size=(n, 2))
+    K = cl.extended_cometric(c)
+    np.testing.assert_allclose(cl.velocity(c, alpha), K @ alpha, atol=1e-12 * np.abs(K @ alpha).max())
+    t_fast = median_time(lambda: cl.velocity(c, alpha), repeat=15, number=5)
+    t_matvec = median_time(lambda: K @ alpha, repeat=15, number=5)
+    t_dense = median_time(lambda: cl.extended_cometric(c) @ alpha, repeat=5)
+    print(f"n = {n}: velocity {1e6 * t_fast:.1f} us; dense K @ alpha {1e6 * t_matvec:.1f} us (ratio {t_matvec / t_fast:.0f}x);"
+          f" forming K and multiplying {1e3 * t_dense:.1f} ms (ratio {t_dense / t_fast:.0f}x)")
+
+
+def bench_shoot(n=10**5):
+    print("\n## shoot, d = 2")
+    c, u = smooth_curve(n)
+    t0 = time.perf_counter()
+    res = cl.shoot(c, u, [0.0, 1.0], rtol=1e-8)
+    wall = time.perf_counter() - t0
+    ccm, ucm = np.ascontiguousarray(c.T), np.ascontiguousarray(u.T)
+    t_rhs = median_time(lambda: _acceleration_cm(ccm, ucm), repeat=7)
+    print(f"n = {n}, T = 1, rtol = 1e-8: {wall:.2f} s, status {res.status}, {res.nfev} rhs evaluations, "
+          f"{1e3 * wall / res.nfev:.2f} ms per evaluation (acceleration alone {1e3 * t_rhs:.2f} ms)")
+
+
+def bench_widget():
+    print("\n## explorer redraw (n <= 64)")
+    from curvelib.widgets import GeodesicExplorer
+
+    c0, u0 = cl.self_intersection(0.0)
+    ex = GeodesicExplorer(c0, u0, subdivisions=(1, 16))
+    for k in (1, 16):
+        ex.points.value = k
+        values = iter(np.linspace(0.1, 6.0, 40))
+
+        def move():
+            ex.time.value = next(values)
+            ex.figure.savefig(io.BytesIO(), format="png")  # what the browser receives
+
+        t_move = median_time(move, repeat=7, number=5)
+        t_shoot = median_time(ex.recompute, repeat=5)
+        print(f"n = {4 * k:>3}: time slider redraw incl. PNG render {1e3 * t_move:.1f} ms; "
+              f"re-shoot on a velocity/points change {1e3 * t_shoot:.1f} ms")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--quick", action="store_true", help="smaller sizes (a smoke run)")
+    args = parser.parse_args()
+    sizes = [10**3, 10**4, 10**5] if args.quick else [10**4, 10**5, 10**6]
+    print("# curvelib benchmarks (median of repetitions; this machine)")
+    bench_acceleration(sizes)
+    bench_velocity()
+    bench_shoot(10**4 if args.quick else 10**5)
+    bench_widget()
+
+
+if __name__ == "__main__":
+    main()
