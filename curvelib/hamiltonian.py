@@ -30,13 +30,13 @@ from scipy.integrate import solve_ivp
 
 from ._validation import as_polygon, as_times, as_vertex_field
 from .metric import _velocity
-from .operators import _d_s_adjoint, _edges, _lengths
+from .operators import _column_mean, _d_s_adjoint, _edges, _lengths
 
 __all__ = ["hamiltonian", "hamiltonian_gradient", "shoot_hamiltonian", "HamiltonianResult"]
 
 
 def _prefix_sums(alpha: np.ndarray) -> np.ndarray:
-    return np.cumsum(alpha - alpha.mean(axis=0), axis=0)
+    return np.cumsum(alpha - _column_mean(alpha), axis=0)
 
 
 def _hamiltonian(ell: np.ndarray, alpha: np.ndarray) -> float:

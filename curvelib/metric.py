@@ -16,6 +16,7 @@ import numpy as np
 from ._validation import as_polygon, as_vertex_field
 from .operators import (
     _check_sum_zero,
+    _column_mean,
     _d_s_adjoint,
     _d_s_adjoint_inverse_over_ds,
     _d_s_inverse,
@@ -134,7 +135,7 @@ def extended_cometric(c) -> np.ndarray:
 
 def _velocity(ell: np.ndarray, alpha: np.ndarray) -> np.ndarray:
     r"""Kernel of :func:`velocity`: ``L * D_s^{-1}((D_s^*)^{-1}(alpha - mean)/ds)``."""
-    a = _d_s_adjoint_inverse_over_ds(ell, alpha - alpha.mean(axis=0))
+    a = _d_s_adjoint_inverse_over_ds(ell, alpha - _column_mean(alpha))
     return ell.sum() * _d_s_inverse(ell, a)
 
 

@@ -66,6 +66,15 @@ def _exclusive_cumsum(x: np.ndarray) -> np.ndarray:
     return out
 
 
+def _column_mean(x: np.ndarray) -> np.ndarray:
+    """Mean over the vertex axis of an ``(n, d)`` array.
+
+    A matrix-vector product: numpy's ``x.mean(axis=0)`` on a C-ordered array with small
+    ``d`` is several times slower (strided reduction) than this BLAS call.
+    """
+    return np.full(x.shape[0], 1.0 / x.shape[0]) @ x
+
+
 def _pi_0(ell: np.ndarray, k: np.ndarray) -> np.ndarray:
     return k - (ell @ k) / ell.sum()
 
@@ -76,7 +85,7 @@ def _d_s(ell: np.ndarray, h: np.ndarray) -> np.ndarray:
 
 def _d_s_inverse(ell: np.ndarray, k: np.ndarray) -> np.ndarray:
     h = _exclusive_cumsum(k * ell[:, None])
-    h -= h.mean(axis=0)
+    h -= _column_mean(h)
     return h
 
 
