@@ -5,6 +5,7 @@ parts:
   - caption: Solitons (Section 4)
     chapters:
       - file: book/self_intersection
+      - file: book/convergence
   - caption: Landmark spaces (Section 6)
     chapters:
       - file: book/kernels

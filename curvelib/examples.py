@@ -16,7 +16,8 @@ import numpy as np
 
 from ._validation import _as_real_array
 
-__all__ = ["self_intersection", "self_intersection_8", "subdivide", "peanut", "equilateral_polygon"]
+__all__ = ["self_intersection", "self_intersection_8", "subdivide", "peanut", "equilateral_polygon", "bean",
+           "bean_velocity", "piecewise_linear_curve"]
 
 
 def self_intersection(t):
@@ -153,3 +154,41 @@ def equilateral_polygon(points, n: int, edge_length=None, start: int = 0):
     if edge_length is not None:
         verts = verts * (float(edge_length) / h)
     return verts
+
+
+def bean(theta):
+    r"""A smooth non-convex simple closed curve :math:`(\cos\theta + 0.35\cos 2\theta,\ \sin\theta + 0.25\sin 2\theta)`.
+
+    With :func:`bean_velocity` it is the first initial condition of the convergence study
+    (the remark after Fig. ``fig:selfintersection``).  Shape ``(len(theta), 2)``.
+    """
+    theta = _as_real_array(theta, "theta")
+    return np.stack([np.cos(theta) + 0.35 * np.cos(2 * theta), np.sin(theta) + 0.25 * np.sin(2 * theta)], -1)
+
+
+def bean_velocity(theta):
+    r"""A smooth velocity :math:`(0.5\sin 3\theta + 0.3\cos\theta,\ -0.6\cos 2\theta + 0.2\sin\theta)` that changes the bean a lot by t = 1."""
+    theta = _as_real_array(theta, "theta")
+    return np.stack([0.5 * np.sin(3 * theta) + 0.3 * np.cos(theta), -0.6 * np.cos(2 * theta) + 0.2 * np.sin(theta)], -1)
+
+
+def piecewise_linear_curve(m: int, corner_index, corners):
+    r"""A polygon with corners ``corners`` (shape ``(K, d)``) at fine-grid indices ``corner_index``, sampled on ``m`` points.
+
+    Between two corners the curve is linear in :math:`\theta`; the result (shape ``(m, d)``)
+    is the same Lipschitz curve written on the grid :math:`2\pi j/m`.  With corners at
+    indices that no coarse grid contains, it is Lipschitz but not :math:`W^{2,\infty}` for
+    every coarse discretization.
+    """
+    corners = _as_real_array(corners, "corners")
+    idx = np.asarray(corner_index, dtype=int)
+    if idx.ndim != 1 or len(idx) != len(corners) or np.any(np.diff(idx) <= 0) or idx[0] < 0 or idx[-1] >= m:
+        raise ValueError("corner_index must be strictly increasing indices in [0, m), one per corner")
+    out = np.empty((m, corners.shape[1]))
+    K = len(idx)
+    for a in range(K):
+        stop = idx[a + 1] if a + 1 < K else idx[0] + m
+        j = np.arange(idx[a], stop)
+        s = (j - idx[a]) / (stop - idx[a])
+        out[j % m] = corners[a] + s[:, None] * (corners[(a + 1) % K] - corners[a])
+    return out

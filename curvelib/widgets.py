@@ -25,7 +25,7 @@ from .lddmm import gaussian_kernel, lddmm_shoot, momentum_from_velocity
 from .metric import extended_cometric
 from .plotting import _limits, plot_polygon, update_polygon
 
-__all__ = ["GeodesicExplorer", "LDDMMExplorer", "KernelExplorer"]
+__all__ = ["GeodesicExplorer", "LDDMMExplorer", "KernelExplorer", "ConvergenceExplorer"]
 
 
 class _Explorer:
@@ -217,4 +217,57 @@ class KernelExplorer(_Explorer):
         self.images[1].set_data(self.gaussian_weights)
         update_polygon(self.curve_art, self.q)
         self.status.value = f"fold = {self.fold.value:.2f}, σ = {self.sigma.value:.1f}, n = {self.n}"
+        self._show()
+
+
+class ConvergenceExplorer(_Explorer):
+    """The geodesic of an ``n``-point interpolant overlaid on the exact planar geodesic (Sec. ``sec:basic``).
+
+    Parameters
+    ----------
+    curve, velocity : callable
+        Smooth planar initial data (angles ``(k,)`` to ``(k, 2)``).
+    t_max : float
+    ns : sequence of int
+        Offered numbers of vertices (each must divide ``m``).
+    m : int
+        Fine grid of the exact reference.
+    """
+
+    def __init__(self, curve, velocity, *, t_max=1.0, n_times=41, ns=(8, 16, 32, 64, 128, 256), m=2**12):
+        from .planar import exact_smooth_geodesic
+
+        self.curve, self.velocity, self.m = curve, velocity, m
+        self.times = np.linspace(0.0, float(t_max), int(n_times))
+        self.reference = exact_smooth_geodesic(curve, velocity, self.times, m)
+        self.time = _time_slider(t_max, n_times)
+        self.time.description = "time T"
+        self.n = widgets.SelectionSlider(options=list(ns), value=ns[0], description="points n",
+                                         continuous_update=False)
+        super().__init__([self.time, self.n], (4.6, 4.2))
+        self.ax = self.figure.add_subplot()
+        self.recompute()
+        xlim, ylim = _limits(self.reference.c)
+        self.ax.set(xlim=xlim, ylim=ylim, xticks=[], yticks=[])
+        (self.exact_line,) = self.ax.plot([], [], "-", color="0.3", lw=1.2, label="exact")
+        self.art = plot_polygon(self.geodesic.c[0], self.ax, color="C0", orientation=False, first_vertex=False)
+        self.art["line"].set_label("n-point polygon")
+        self.ax.legend(loc="lower left", fontsize=8)
+        self.redraw()
+
+    def recompute(self):
+        """Shoot the geodesic of the ``n``-point interpolant."""
+        n = self.n.value
+        theta = 2 * np.pi * np.arange(n) / n
+        self.geodesic = shoot(self.curve(theta), self.velocity(theta), self.times, rtol=1e-9, atol=1e-11)
+
+    def redraw(self):
+        from .planar import w1inf_error
+
+        k = int(np.abs(self.times - self.time.value).argmin())
+        ref = self.reference
+        self.exact_line.set_data(*np.vstack([ref.c[k], ref.c[k][:1]]).T)
+        update_polygon(self.art, self.geodesic.c[k])
+        err = w1inf_error(ref.theta, ref.c[k], ref.c_theta[k], self.geodesic.c[k])
+        self.status.value = f"n = {self.n.value}, T = {self.times[k]:.2f}: W^(1,∞) error {err:.3g}"
         self._show()

@@ -62,3 +62,18 @@ def test_explorer_headless():
     assert ex.geodesic.c.shape[1] == 12 and ex.art["arrows"].N == 12
     assert "n = 12 points" in ex.status.value
     assert ex.widget.children
+
+
+def test_convergence_explorer_headless():
+    from curvelib.examples import bean, bean_velocity
+    from curvelib.widgets import ConvergenceExplorer
+
+    ex = ConvergenceExplorer(bean, bean_velocity, n_times=11, ns=(8, 32), m=512)
+    ex.time.value = 1.0
+    coarse = ex.art["line"].get_xydata().copy()
+    err8 = float(ex.status.value.split("error ")[1])
+    ex.n.value = 32
+    assert ex.art["line"].get_xydata().shape == (33, 2) and coarse.shape == (9, 2)
+    err32 = float(ex.status.value.split("error ")[1])
+    assert err32 < err8 / 2  # finer polygons are closer to the exact geodesic
+    np.testing.assert_allclose(ex.exact_line.get_xydata()[:-1], ex.reference.c[-1])

@@ -1,0 +1,459 @@
+r"""Exact geodesics of planar curves through the basic mapping (Sec. ``sec:basic``).
+
+Identify :math:`\mathbb R^2` with :math:`\mathbb C` and write :math:`c_\theta = w^2/2`,
+:math:`w = e + i f`; a tangent vector ``h`` lifts to :math:`\delta w = h_\theta / w`.
+With :math:`x = (e, f) \in L^2(d\theta)^2`, the metric :math:`G` (including its
+:math:`1/\ell_c` factor) is the cone metric
+
+.. math:: G_c(h, h) = 4\,\frac{|\delta x|^2}{|x|^2}, \qquad \ell_c = \tfrac12|x|^2
+
+(not :math:`|\delta x|^2`, as Lemma ``lem:basic`` states; see the book's verification
+page).  With :math:`x = r\,y`, :math:`|y| = 1`, a geodesic is a product of geodesics:
+:math:`\log r` moves linearly in time and :math:`Y = \sqrt2\,[e\ f]/r` follows a geodesic
+of the Stiefel manifold of orthonormal 2-frames in :math:`L^2(d\theta)` with its embedded
+metric (Edelman, Arias, Smith 1998, eq. 2.14):
+
+.. math:: Y(t) = [Y_0\ \dot Y_0]\,\exp\Big(t\begin{bmatrix}A & -S\\ I & A\end{bmatrix}\Big)
+          \begin{bmatrix}I\\0\end{bmatrix}\exp(-tA),\quad A = Y_0^T\dot Y_0,\ S = \dot Y_0^T\dot Y_0 .
+
+The curve is :math:`c(t) = \Phi(x(t)) = \frac12\int_0^\theta w(t)^2\,d\theta` minus its mean.
+For a polygon ``w`` is constant on each edge and so is the whole formula: the geodesic of
+Thm ``thm:g:geo`` in closed form, O(n) per time (2x2 and 4x4 matrix exponentials).  For a
+smooth curve, evaluated on a fine grid with spectral differentiation and integration, it
+is the exact continuous geodesic, used as reference for the convergence study.
+"""
+
+from __future__ import annotations
+
+import time as _time
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.linalg import expm
+
+from ._validation import _as_real_array, as_polygon, as_positive_scalar, as_times, as_vertex_field
+from .geodesic import shoot
+
+__all__ = ["lift", "lift_velocity", "basic_mapping", "exact_planar_geodesic", "PlanarGeodesic",
+           "exact_smooth_geodesic", "SmoothGeodesic", "w1inf_error", "convergence_study", "ConvergenceStudy",
+           "polygon_convergence_study", "observed_rate"]
+
+
+def _planar(c, name):
+    c = as_polygon(c, name)
+    if c.shape[1] != 2:
+        raise ValueError(f"{name} must be planar (shape (n, 2)), got d = {c.shape[1]}")
+    return c
+
+
+def _complex_edges(c):
+    e = np.roll(c, -1, axis=0) - c
+    return e[:, 0] + 1j * e[:, 1]
+
+
+def lift(c) -> np.ndarray:
+    r"""The lift :math:`w = \sqrt{2 c_\theta}` of a planar polygon (Lemma ``lem:basic``), shape ``(n,)``.
+
+    ``w[i]`` is the (principal) square root of :math:`2(c^{i+1}-c^i)/\Delta\theta` on edge ``i``,
+    :math:`\Delta\theta = 2\pi/n`; any choice of signs per edge lifts the same curve.
+    """
+    c = _planar(c, "c")
+    n = len(c)
+    return np.sqrt(2 * _complex_edges(c) / (2 * np.pi / n))
+
+
+def lift_velocity(c, h) -> np.ndarray:
+    r"""The lifted velocity :math:`\delta w = h_\theta / w` of a tangent vector ``h`` (shape ``(n, 2)``), shape ``(n,)``."""
+    c = _planar(c, "c")
+    h = as_vertex_field(h, c.shape, "h")
+    n = len(c)
+    return (_complex_edges(h) / (2 * np.pi / n)) / lift(c)
+
+
+def basic_mapping(w) -> np.ndarray:
+    r"""The basic mapping :math:`\Phi(e, f) = \frac12\int_0^\theta (e + i f)^2 d\theta` for piecewise constant ``w``.
+
+    Parameters
+    ----------
+    w : array_like, complex, shape (n,) or (T, n)
+        Values of :math:`e + i f` on the ``n`` edges.  They must satisfy the closing
+        condition :math:`\sum_i w_i^2 = 0` (the constraints of :math:`S`).
+
+    Returns
+    -------
+    ndarray, shape (n, 2) or (T, n, 2)
+        The mean-zero polygon.
+    """
+    w = np.asarray(w)
+    n = w.shape[-1]
+    edges = (2 * np.pi / n) * w**2 / 2
+    z = np.concatenate([np.zeros(w.shape[:-1] + (1,), complex), np.cumsum(edges[..., :-1], axis=-1)], axis=-1)
+    z -= z.mean(axis=-1, keepdims=True)
+    return np.stack([z.real, z.imag], axis=-1)
+
+
+def _cone_geodesic(x0, dx0, weights, t):
+    """Geodesic of the cone metric 4|dx|^2/|x|^2 over the Stiefel slice; x0, dx0 of shape (m, 2).
+
+    Inner products are sum_j weights_j <a_j, b_j> (a quadrature of L^2(dtheta)).  Returns
+    x(t) of shape (T, m, 2).
+    """
+    def ip(a, b):
+        return np.einsum("m,mk,mk->", weights, a, b)
+
+    r0 = np.sqrt(ip(x0, x0))
+    rho = ip(x0, dx0) / r0**2                     # d/dt log r, constant
+    sw = np.sqrt(2 * weights)[:, None]
+    Y0 = sw * x0 / r0                              # orthonormal columns: Y0^T Y0 = I
+    Yd = sw * (dx0 - rho * x0) / r0                # tangential part of the lifted velocity
+    A = Y0.T @ Yd
+    A = 0.5 * (A - A.T)                            # skew up to round-off
+    S = Yd.T @ Yd
+    block = np.block([[A, -S], [np.eye(2), A]])
+    M = np.stack([expm(tk * block)[:, :2] @ expm(-tk * A) for tk in t])   # (T, 4, 2)
+    Y = np.einsum("mk,tkj->tmj", np.hstack([Y0, Yd]), M)
+    return (r0 * np.exp(rho * t))[:, None, None] * Y / sw
+
+
+@dataclass
+class PlanarGeodesic:
+    """Result of :func:`exact_planar_geodesic`: ``t`` (T,), ``c`` (T, n, 2), ``w`` (T, n), ``status``, ``message``."""
+
+    t: np.ndarray
+    c: np.ndarray
+    w: np.ndarray
+    status: str
+    message: str
+    t_stop: float
+
+    @property
+    def success(self) -> bool:
+        return self.status == "completed"
+
+
+def exact_planar_geodesic(c0, u0, t, *, collapse_tol: float = 1e-8) -> PlanarGeodesic:
+    r"""The geodesic of :math:`G` from a planar polygon in closed form (Sec. ``sec:basic``, module docstring).
+
+    Parameters
+    ----------
+    c0, u0 : array_like, shape (n, 2)
+        Initial polygon and velocity (means removed, as in :func:`curvelib.shoot`).
+    t : array_like, shape (T,)
+        Increasing times, ``t[0]`` the initial time.
+    collapse_tol : float
+        The curve leaves the immersions where :math:`w` vanishes on an edge: the result
+        stops at the first sampled time whose shortest edge is below ``collapse_tol``
+        times the length (status ``"edge_collapse"``).
+
+    Returns
+    -------
+    PlanarGeodesic
+        ``c`` has shape ``(T', n, 2)`` with ``T' <= T`` (all times if completed); it agrees
+        with :func:`curvelib.shoot` to the solver's tolerance.  O(n) per time.
+    """
+    c0 = _planar(c0, "c0")
+    u0 = as_vertex_field(u0, c0.shape, "u0")
+    t = as_times(t)
+    n = len(c0)
+    c0, u0 = c0 - c0.mean(axis=0), u0 - u0.mean(axis=0)
+    w0, dw0 = lift(c0), lift_velocity(c0, u0)
+    x0 = np.stack([w0.real, w0.imag], -1)
+    dx0 = np.stack([dw0.real, dw0.imag], -1)
+    weights = np.full(n, 2 * np.pi / n)
+
+    def w_at(times):
+        x = _cone_geodesic(x0, dx0, weights, np.asarray(times, float) - t[0])
+        return x[..., 0] + 1j * x[..., 1]
+
+    w = w_at(t)
+    t_collapse = _first_collapse(w_at, t, w, collapse_tol)
+    if t_collapse is not None:
+        k = int(np.searchsorted(t, t_collapse, side="right"))
+        return PlanarGeodesic(t=t[:k], c=basic_mapping(w[:k]), w=w[:k], status="edge_collapse",
+                              message=f"w vanishes on an edge at t = {t_collapse:.6g} (shortest edge < "
+                                      f"{collapse_tol:g} x length): the curve leaves the immersions",
+                              t_stop=float(t_collapse))
+    return PlanarGeodesic(t=t, c=basic_mapping(w), w=w, status="completed", message="all requested times reached",
+                          t_stop=float(t[-1]))
+
+
+def _first_collapse(w_at, t, w, tol):
+    """First time in [t[0], t[-1]] at which some |w_i(t)|^2 / sum_j |w_j(t)|^2 drops below ``tol``.
+
+    ``w`` (T, n) are the sampled values.  Between two samples each w_i(t) is a smooth path in
+    C; where the chord between the samples passes close to 0 (or an endpoint is small), the
+    minimum of |w_i|^2 is located by a bounded scalar minimization of the exact formula.
+    """
+    from scipy.optimize import brentq, minimize_scalar
+
+    def ratio(tk, i):
+        wk = w_at([tk])[0]
+        return abs(wk[i]) ** 2 / np.sum(np.abs(wk) ** 2)
+
+    total = np.sum(np.abs(w) ** 2, axis=1)
+    if np.any(np.abs(w[0]) ** 2 / total[0] < tol):
+        return float(t[0])
+    a, b = w[:-1], w[1:]
+    d = b - a
+    s = np.clip(-np.real(np.conj(a) * d) / np.maximum(np.abs(d) ** 2, 1e-300), 0, 1)
+    approach = np.abs(a + s * d) ** 2 / total[:-1, None]   # closest approach of each chord to 0
+    for k in np.flatnonzero(approach.min(axis=1) < max(1e3 * tol, 1e-3)):
+        i = int(approach[k].argmin())
+        res = minimize_scalar(lambda tk: ratio(tk, i), bounds=(t[k], t[k + 1]), method="bounded",
+                              options={"xatol": 1e-12 * max(1.0, abs(t[k + 1]))})
+        if res.fun < tol:
+            # the first time the ratio falls below tol, between the interval start and the minimum
+            if ratio(t[k], i) < tol:
+                return float(t[k])
+            return float(brentq(lambda tk: ratio(tk, i) - tol, t[k], res.x, xtol=1e-14))
+    return None
+
+
+# ------------------------------------------------------------------ smooth curves
+def _spectral_derivative(values):
+    m = values.shape[0]
+    k = np.fft.fftfreq(m, d=1.0 / m)
+    ik = 1j * k
+    if m % 2 == 0:
+        ik[m // 2] = 0.0  # the Nyquist mode has no derivative on the grid
+    return np.real(np.fft.ifft(ik[:, None] * np.fft.fft(values, axis=0), axis=0))
+
+
+def _spectral_antiderivative(values):
+    """Mean-zero periodic antiderivative along axis -2 of (..., m, 2) values with zero mean."""
+    m = values.shape[-2]
+    k = np.fft.fftfreq(m, d=1.0 / m)
+    F = np.fft.fft(values, axis=-2)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        G = np.where(k[:, None] != 0, F / (1j * k[:, None]), 0.0)
+    if m % 2 == 0:
+        G[..., m // 2, :] = 0.0
+    return np.real(np.fft.ifft(G, axis=-2))
+
+
+@dataclass
+class SmoothGeodesic:
+    """The exact geodesic of a smooth planar curve on a fine grid (from :func:`exact_smooth_geodesic`).
+
+    Attributes
+    ----------
+    theta : ndarray, shape (m,)
+        Grid :math:`2\\pi j/m`.
+    t : ndarray, shape (T,)
+    c, c_theta : ndarray, shape (T, m, 2)
+        The mean-zero curve and its derivative at the grid points.
+    """
+
+    theta: np.ndarray
+    t: np.ndarray
+    c: np.ndarray
+    c_theta: np.ndarray
+    min_speed: np.ndarray = field(repr=False, default=None)
+
+
+def exact_smooth_geodesic(curve, velocity, t, m: int = 2**14) -> SmoothGeodesic:
+    r"""The exact geodesic of :math:`G` from a smooth closed planar curve (Sec. ``sec:basic``).
+
+    Samples ``curve`` and ``velocity`` on ``m`` grid points, differentiates them
+    spectrally, lifts :math:`w = \sqrt{2c_\theta}` with a continuous branch (the products
+    entering the formula are periodic even when ``w`` is anti-periodic), applies the
+    closed form of the module docstring with the (spectrally accurate) trapezoidal rule,
+    and integrates :math:`c_\theta = w^2/2` spectrally.
+
+    Parameters
+    ----------
+    curve, velocity : callable
+        :math:`2\pi`-periodic smooth maps from angles ``(k,)`` to points ``(k, 2)``.
+    t : array_like, shape (T,)
+    m : int
+        Grid size (a power of two is fastest).
+
+    Returns
+    -------
+    SmoothGeodesic
+    """
+    if not (callable(curve) and callable(velocity)):
+        raise TypeError("curve and velocity must be callables of theta")
+    t = as_times(t)
+    theta = 2 * np.pi * np.arange(m) / m
+    c = np.asarray(curve(theta), dtype=float)
+    h = np.asarray(velocity(theta), dtype=float)
+    if c.shape != (m, 2) or h.shape != (m, 2):
+        raise ValueError(f"curve and velocity must return shape (m, 2), got {c.shape} and {h.shape}")
+    ct = _spectral_derivative(c)
+    ht = _spectral_derivative(h)
+    z = ct[:, 0] + 1j * ct[:, 1]
+    if np.abs(z).min() <= 1e-12 * np.abs(z).max():
+        raise ValueError("curve is not an immersion: c_theta vanishes on the grid")
+    w0 = np.sqrt(2 * np.abs(z)) * np.exp(0.5j * np.unwrap(np.angle(z)))
+    dw0 = (ht[:, 0] + 1j * ht[:, 1]) / w0
+    x = _cone_geodesic(np.stack([w0.real, w0.imag], -1), np.stack([dw0.real, dw0.imag], -1),
+                       np.full(m, 2 * np.pi / m), t - t[0])
+    w = x[..., 0] + 1j * x[..., 1]
+    half_w2 = 0.5 * w**2
+    c_theta = np.stack([half_w2.real, half_w2.imag], -1)
+    curve_t = _spectral_antiderivative(c_theta)
+    return SmoothGeodesic(theta=theta, t=t, c=curve_t, c_theta=c_theta, min_speed=np.abs(half_w2).min(axis=1))
+
+
+def w1inf_error(theta, c, c_theta, polygon) -> float:
+    r""":math:`\|c - c^{(n)}\|_{L^\infty} + \|c_\theta - c^{(n)}_\theta\|_{L^\infty}` on the grid ``theta``.
+
+    Parameters
+    ----------
+    theta : ndarray, shape (m,)
+        Fine grid :math:`2\pi j/m` (``m`` a multiple of ``n`` puts every vertex on it).
+    c, c_theta : ndarray, shape (m, 2)
+        A smooth curve and its derivative on the grid.
+    polygon : array_like, shape (n, 2)
+        Vertices of the piecewise linear curve at :math:`\theta^i = 2\pi i/n`.  Its
+        derivative is the constant :math:`(c^{i+1}-c^i)/\Delta\theta` on each edge, taken
+        exactly; its values are interpolated linearly.
+
+    Returns
+    -------
+    float
+        The sup norms use the Euclidean norm of :math:`\mathbb R^2` at each point.
+    """
+    p = _as_real_array(polygon, "polygon")
+    n = len(p)
+    dtheta = 2 * np.pi / n
+    edge = np.minimum((theta // dtheta).astype(int), n - 1)
+    s = (theta - edge * dtheta) / dtheta
+    e = np.roll(p, -1, axis=0) - p
+    values = p[edge] + s[:, None] * e[edge]
+    slopes = e[edge] / dtheta
+    return float(np.linalg.norm(c - values, axis=1).max() + np.linalg.norm(c_theta - slopes, axis=1).max())
+
+
+@dataclass
+class ConvergenceStudy:
+    """Errors of piecewise linear geodesics against the exact geodesic (from :func:`convergence_study`).
+
+    Attributes
+    ----------
+    ns : ndarray, shape (K,)
+    error_T : ndarray, shape (K,)
+        :math:`W^{1,\\infty}` error at the final time ``T``.
+    error_sup : ndarray, shape (K,)
+        Largest :math:`W^{1,\\infty}` error over the sampled times in :math:`[0, T]`.
+    vertex_error : ndarray, shape (K,)
+        Largest distance of a vertex of :math:`c^{(n)}(T)` from :math:`c(T, \\theta^i)`.
+    initial_error : ndarray, shape (K,)
+        :math:`W^{1,\\infty}` error of the initial interpolant.
+    runtime : ndarray, shape (K,)
+        Seconds spent by :func:`curvelib.shoot` for each ``n``.
+    rates : dict
+        Observed orders :math:`p` (error :math:`\\sim n^{-p}`), least-squares fits of log error
+        against log n, for each error above.
+    """
+
+    ns: np.ndarray
+    error_T: np.ndarray
+    error_sup: np.ndarray
+    vertex_error: np.ndarray
+    initial_error: np.ndarray
+    runtime: np.ndarray
+    rates: dict
+    reference: SmoothGeodesic = field(repr=False, default=None)
+
+
+def observed_rate(ns, errors) -> float:
+    """Order ``p`` of a least-squares fit ``log error = log C - p log n``."""
+    return float(-np.polyfit(np.log(np.asarray(ns, float)), np.log(np.asarray(errors, float)), 1)[0])
+
+
+def _study(ns, times, theta, ref_c, ref_ct, c_init, u_init, rtol, atol, reference):
+    """Shoot the subsampled initial data for each n and compare with the reference on the fine grid."""
+    m = len(theta)
+    rows = []
+    for n in ns:
+        idx = np.arange(n) * (m // n)
+        start = _time.perf_counter()
+        geo = shoot(c_init[idx], u_init[idx], times, rtol=rtol, atol=atol)
+        runtime = _time.perf_counter() - start
+        if not geo.success:
+            raise RuntimeError(f"n = {n}: {geo.message}")
+        errs = [w1inf_error(theta, ref_c[k], ref_ct[k], geo.c[k]) for k in range(len(times))]
+        vertex = np.linalg.norm(geo.c[-1] - ref_c[-1][idx], axis=1).max()
+        rows.append((errs[-1], max(errs), vertex, errs[0], runtime))
+    error_T, error_sup, vertex_error, initial_error, runtime = map(np.array, zip(*rows))
+    rates = {name: observed_rate(ns, err) for name, err in
+             [("error_T", error_T), ("error_sup", error_sup), ("vertex_error", vertex_error),
+              ("initial_error", initial_error)] if np.all(err > 0)}
+    return ConvergenceStudy(ns=ns, error_T=error_T, error_sup=error_sup, vertex_error=vertex_error,
+                            initial_error=initial_error, runtime=runtime, rates=rates, reference=reference)
+
+
+def _check_grid(ns, m):
+    ns = np.asarray(ns, dtype=int)
+    if ns.ndim != 1 or ns.size == 0 or np.any(ns < 3):
+        raise ValueError(f"ns must be a non-empty list of integers >= 3, got {ns}")
+    if np.any(m % ns):
+        raise ValueError(f"the fine grid m = {m} must be a multiple of every n in ns = {ns.tolist()}")
+    return ns
+
+
+def convergence_study(curve, velocity, ns, T, *, n_times=5, m=None, rtol=1e-11, atol=1e-13) -> ConvergenceStudy:
+    r"""Measure how geodesics of piecewise linear interpolants converge to the exact geodesic (d = 2).
+
+    For each ``n``, the initial curve and velocity are interpolated at :math:`\theta^i = 2\pi i/n`
+    (the data :math:`(c^{(n)}, h^{(n)})` of the remark after Fig. ``fig:selfintersection``),
+    shot with :func:`curvelib.shoot`, and compared in :math:`W^{1,\infty}` with the exact
+    geodesic of :func:`exact_smooth_geodesic` at ``n_times`` times in :math:`[0, T]`.
+
+    Parameters
+    ----------
+    curve, velocity : callable
+        Smooth :math:`2\pi`-periodic maps from angles ``(k,)`` to ``(k, 2)``.
+    ns : sequence of int
+        Numbers of vertices; the fine grid ``m`` (default ``4 * max(ns)``) must be a multiple of each.
+    T : float
+        Final time.
+
+    Returns
+    -------
+    ConvergenceStudy
+    """
+    ns = np.asarray(ns, dtype=int)
+    m = int(m or 4 * ns.max())
+    ns = _check_grid(ns, m)
+    times = np.linspace(0.0, as_positive_scalar(T, "T"), n_times)
+    ref = exact_smooth_geodesic(curve, velocity, times, m)
+    c_init = np.asarray(curve(ref.theta), dtype=float)
+    u_init = np.asarray(velocity(ref.theta), dtype=float)
+    return _study(ns, times, ref.theta, ref.c, ref.c_theta, c_init, u_init, rtol, atol, ref)
+
+
+def polygon_convergence_study(c_fine, u_fine, ns, T, *, reference="exact", n_times=5, rtol=1e-11,
+                              atol=1e-13) -> ConvergenceStudy:
+    r"""Convergence of subsampled polygons to the geodesic of a fine polygon.
+
+    The initial data are a polygon ``c_fine`` and velocity ``u_fine`` on a fine grid of
+    ``m`` points (a Lipschitz curve, or a smooth one sampled finely); the discretization
+    with ``n`` vertices takes every ``m/n``-th vertex.  The reference geodesic is
+
+    - ``"exact"`` (d = 2): :func:`exact_planar_geodesic` of the fine polygon, which *is* the
+      exact geodesic of the Lipschitz data (Thm ``thm:s:totally``);
+    - ``"shoot"`` (any d): :func:`curvelib.shoot` of the fine polygon: a self-convergence
+      study against a much finer discretization, to be reported as such.
+
+    Errors are exact for piecewise linear functions: both curves are linear between fine
+    grid points.
+    """
+    c_fine = as_polygon(c_fine, "c_fine")
+    u_fine = as_vertex_field(u_fine, c_fine.shape, "u_fine")
+    m = len(c_fine)
+    ns = _check_grid(ns, m)
+    times = np.linspace(0.0, as_positive_scalar(T, "T"), n_times)
+    if reference == "exact":
+        ref = exact_planar_geodesic(c_fine, u_fine, times)
+    elif reference == "shoot":
+        ref = shoot(c_fine, u_fine, times, rtol=rtol, atol=atol)
+    else:
+        raise ValueError(f"reference must be 'exact' or 'shoot', got {reference!r}")
+    if not ref.success:
+        raise RuntimeError(f"reference geodesic: {ref.message}")
+    theta = 2 * np.pi * np.arange(m) / m
+    ref_ct = (np.roll(ref.c, -1, axis=1) - ref.c) / (2 * np.pi / m)
+    return _study(ns, times, theta, ref.c, ref_ct, c_fine, u_fine, rtol, atol, ref)
