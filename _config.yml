@@ -27,6 +27,7 @@ sphinx:
     - sphinx.ext.napoleon
   config:
     nb_execution_show_tb: true
+    nb_render_markdown_format: myst   # tables in Markdown outputs
     napoleon_numpy_docstring: true
     napoleon_google_docstring: false
     autodoc_member_order: bysource
