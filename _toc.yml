@@ -6,10 +6,17 @@ parts:
     chapters:
       - file: book/self_intersection
       - file: book/convergence
+  - caption: Hamiltonian perspective (Section 5)
+    chapters:
+      - file: book/hamiltonian
   - caption: Landmark spaces (Section 6)
     chapters:
       - file: book/kernels
       - file: book/lddmm
+  - caption: Verification
+    chapters:
+      - file: book/errata
+      - file: book/ledger
   - caption: Reference
     chapters:
       - file: book/api

@@ -5,7 +5,7 @@ elastic metric on spaces of curves" (arXiv:1702.04344).  Closed polygons are arr
 shape ``(n, d)``; see :mod:`curvelib.operators` for the conventions.
 """
 
-from . import examples, plotting, topology
+from . import examples, planar, plotting, topology, unscaled
 from .conservation import angular_momentum, energy, linear_momentum, scaling_momentum
 from .geodesic import GeodesicResult, geodesic_acceleration, shoot
 from .hamiltonian import HamiltonianResult, hamiltonian, hamiltonian_gradient, shoot_hamiltonian
@@ -35,7 +35,7 @@ __all__ = [
     "GeodesicResult", "HamiltonianResult", "angular_momentum", "cometric", "curve_length", "d_s",
     "d_s_adjoint", "d_s_adjoint_inverse", "d_s_inverse", "divide_ds", "edge_lengths", "edge_vectors",
     "energy", "examples", "extended_cometric", "grid", "min_nonadjacent_distance", "pair_momentum",
-    "plotting", "point_masses", "self_intersection", "self_intersection_8", "self_intersections", "subdivide",
+    "planar", "plotting", "point_masses", "unscaled", "self_intersection", "self_intersection_8", "self_intersections", "subdivide",
     "topology", "turning_number", "winding_number", "geodesic_acceleration", "hamiltonian", "hamiltonian_gradient",
     "linear_momentum", "metric", "momentum", "pi_0", "pi_1", "scaling_momentum", "shoot",
     "shoot_hamiltonian", "tail_sums", "times_ds", "velocity",

@@ -92,27 +92,37 @@ def basic_mapping(w) -> np.ndarray:
     return np.stack([z.real, z.imag], axis=-1)
 
 
-def _cone_geodesic(x0, dx0, weights, t):
-    """Geodesic of the cone metric 4|dx|^2/|x|^2 over the Stiefel slice; x0, dx0 of shape (m, 2).
+def _cone_geodesic(x0, dx0, weights, t, flat=False):
+    """Geodesic over the Stiefel slice of S through x0 with velocity dx0; x0, dx0 of shape (m, 2).
 
-    Inner products are sum_j weights_j <a_j, b_j> (a quadrature of L^2(dtheta)).  Returns
-    x(t) of shape (T, m, 2).
+    ``flat=False``: the cone metric 4|dx|^2/|x|^2 of G (log r linear in t, the Stiefel part a
+    constant-speed geodesic).  ``flat=True``: the flat metric 2|dx|^2 of the metric without the
+    1/length factor, whose geodesics are straight lines in the development of the Euclidean
+    cone over a Stiefel geodesic: r(t) = |(r0 + r0' t, r0 w0 t)| and angle atan2(r0 w0 t, r0 + r0' t).
+    Inner products are sum_j weights_j <a_j, b_j> (a quadrature of L^2(dtheta)).  Returns x(t), (T, m, 2).
     """
     def ip(a, b):
         return np.einsum("m,mk,mk->", weights, a, b)
 
     r0 = np.sqrt(ip(x0, x0))
-    rho = ip(x0, dx0) / r0**2                     # d/dt log r, constant
+    rho = ip(x0, dx0) / r0**2                     # d/dt log r at t = 0
     sw = np.sqrt(2 * weights)[:, None]
     Y0 = sw * x0 / r0                              # orthonormal columns: Y0^T Y0 = I
     Yd = sw * (dx0 - rho * x0) / r0                # tangential part of the lifted velocity
     A = Y0.T @ Yd
     A = 0.5 * (A - A.T)                            # skew up to round-off
     S = Yd.T @ Yd
+    if flat:
+        omega = np.sqrt(np.trace(S) / 2)           # speed of y = Y / sqrt 2 on the slice
+        radial, angular = r0 * (1 + rho * t), r0 * omega * t
+        r = np.hypot(radial, angular)
+        tau = np.arctan2(angular, radial) / omega if omega > 0 else np.zeros_like(t)
+    else:
+        r, tau = r0 * np.exp(rho * t), t
     block = np.block([[A, -S], [np.eye(2), A]])
-    M = np.stack([expm(tk * block)[:, :2] @ expm(-tk * A) for tk in t])   # (T, 4, 2)
+    M = np.stack([expm(tk * block)[:, :2] @ expm(-tk * A) for tk in tau])   # (T, 4, 2)
     Y = np.einsum("mk,tkj->tmj", np.hstack([Y0, Yd]), M)
-    return (r0 * np.exp(rho * t))[:, None, None] * Y / sw
+    return r[:, None, None] * Y / sw
 
 
 @dataclass
@@ -131,7 +141,7 @@ class PlanarGeodesic:
         return self.status == "completed"
 
 
-def exact_planar_geodesic(c0, u0, t, *, collapse_tol: float = 1e-8) -> PlanarGeodesic:
+def exact_planar_geodesic(c0, u0, t, *, collapse_tol: float = 1e-8, scale_invariant: bool = True) -> PlanarGeodesic:
     r"""The geodesic of :math:`G` from a planar polygon in closed form (Sec. ``sec:basic``, module docstring).
 
     Parameters
@@ -142,8 +152,12 @@ def exact_planar_geodesic(c0, u0, t, *, collapse_tol: float = 1e-8) -> PlanarGeo
         Increasing times, ``t[0]`` the initial time.
     collapse_tol : float
         The curve leaves the immersions where :math:`w` vanishes on an edge: the result
-        stops at the first sampled time whose shortest edge is below ``collapse_tol``
-        times the length (status ``"edge_collapse"``).
+        stops at the first time at which the shortest edge is below ``collapse_tol``
+        times the length (status ``"edge_collapse"``; found between samples too).
+    scale_invariant : bool
+        ``True`` (default): geodesics of :math:`G`.  ``False``: geodesics of the metric
+        without the :math:`1/\ell_c` factor, :math:`\int\langle D_s h, D_s k\rangle ds = 2|\delta x|^2`,
+        a flat metric on the cone :math:`S` (see :mod:`curvelib.unscaled`).
 
     Returns
     -------
@@ -162,7 +176,7 @@ def exact_planar_geodesic(c0, u0, t, *, collapse_tol: float = 1e-8) -> PlanarGeo
     weights = np.full(n, 2 * np.pi / n)
 
     def w_at(times):
-        x = _cone_geodesic(x0, dx0, weights, np.asarray(times, float) - t[0])
+        x = _cone_geodesic(x0, dx0, weights, np.asarray(times, float) - t[0], flat=not scale_invariant)
         return x[..., 0] + 1j * x[..., 1]
 
     w = w_at(t)

@@ -1,8 +1,8 @@
-"""Shared fixtures, Hypothesis strategies and *dense* reference operators.
+"""Shared fixtures and Hypothesis strategies; dense reference operators from curvelib.verification.
 
-The dense matrices below are built directly from the definitions of the paper
-(difference quotients, Euclidean adjoints, least-squares inverses on the stated
-domains), independently of the O(n) cumulative-sum kernels in curvelib.
+The dense matrices are built directly from the definitions of the paper (difference
+quotients, Euclidean adjoints, least-squares inverses on the stated domains),
+independently of the O(n) cumulative-sum kernels they check.
 """
 
 import numpy as np
@@ -11,20 +11,20 @@ from hypothesis import HealthCheck, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
+from curvelib.verification import (  # noqa: F401  (re-exported for the tests)
+    dense_cometric_weights,
+    dense_d_s,
+    dense_momentum_matrix,
+    difference_matrix,
+    lstsq_inverse,
+    random_polygon,
+)
+
 # Reproducible property tests in CI; `pytest --hypothesis-profile=explore` searches wider.
 settings.register_profile("default", derandomize=True, max_examples=40, deadline=None,
                           suppress_health_check=[HealthCheck.too_slow])
 settings.register_profile("explore", max_examples=500, deadline=None)
 settings.load_profile("default")
-
-
-def random_polygon(rng, n, d, mean_zero=True):
-    """A random polygon with well-separated consecutive vertices."""
-    theta = 2 * np.pi * np.arange(n) / n
-    base = np.zeros((n, d))
-    base[:, 0], base[:, 1] = np.cos(theta), np.sin(theta)
-    c = base + 0.3 * rng.normal(size=(n, d))
-    return c - c.mean(axis=0) if mean_zero else c
 
 
 @pytest.fixture
@@ -50,42 +50,6 @@ def vertex_fields(shape):
     return arrays(np.float64, shape, elements=st.floats(-2, 2))
 
 
-# ----------------------------------------------------------------- dense references
-def difference_matrix(n):
-    """(D h)^i = h^{i+1} - h^i, cyclic."""
-    return np.roll(np.eye(n), 1, axis=1) - np.eye(n)
-
-
+# The dense references live in curvelib.verification (the book's ledger uses them too).
 def lengths(c):
     return np.linalg.norm(np.roll(c, -1, axis=0) - c, axis=1)
-
-
-def dense_d_s(c):
-    return np.diag(1 / lengths(c)) @ difference_matrix(len(c))
-
-
-def dense_momentum_matrix(c):
-    """Scalar (n, n) matrix of the momentum map: G_c(h, k) = sum_coords h^T M k."""
-    ell = lengths(c)
-    Dm = difference_matrix(len(c))
-    return Dm.T @ np.diag(1 / ell) @ Dm / ell.sum()
-
-
-def dense_cometric_weights(c):
-    """lambda^1 lambda^{max(i,j)} - lambda^i lambda^j, Thm p:cometric, by explicit double loop."""
-    ell = lengths(c)
-    n = len(c)
-    lam = np.array([ell[i:].sum() for i in range(n)])
-    W = np.empty((n, n))
-    for i in range(n):
-        for j in range(n):
-            W[i, j] = lam[0] * lam[max(i, j)] - lam[i] * lam[j]
-    return W
-
-
-def lstsq_inverse(A, rhs, constraint):
-    """Solve A x = rhs together with constraint @ x = 0 in the least-squares sense."""
-    M = np.vstack([A, constraint[None, :]])
-    b = np.vstack([rhs, np.zeros((1, rhs.shape[1]))])
-    x, *_ = np.linalg.lstsq(M, b, rcond=None)
-    return x
