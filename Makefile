@@ -19,7 +19,7 @@ $(STAMP): pyproject.toml constraints.txt
 	@touch $(STAMP)
 
 book: $(STAMP)
-	MPLBACKEND=Agg $(BIN)/jupyter-book build . --warningiserror --keep-going
+	MPLBACKEND=Agg $(BIN)/jupyter-book build . --all --warningiserror --keep-going
 	@echo "The book is in $(CURDIR)/_build/html; open $(CURDIR)/_build/html/index.html"
 
 test: $(STAMP)

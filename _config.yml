@@ -21,7 +21,33 @@ parse:
     - linkify
     - substitution
 
+bibtex_bibfiles:
+  - book/references.bib
+
+# Where the book is published.  Set repository.url (and branch) here, in this one place,
+# when you publish: the repository button, the launch buttons (Binder, Colab) and the
+# GitHub Pages workflow read it.  See README.md, "Publishing".
+repository:
+  url: https://github.com/your-account/curvelib
+  branch: main
+  path_to_book: ""
+
+html:
+  use_repository_button: true
+  use_issues_button: false
+  use_edit_page_button: false
+  home_page_in_navbar: true
+  use_multitoc_numbering: true
+
+launch_buttons:
+  notebook_interface: jupyterlab
+  binderhub_url: https://mybinder.org
+  colab_url: https://colab.research.google.com
+  thebe: false
+
 sphinx:
+  local_extensions:
+    book_assets: book/_ext
   extra_extensions:
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon
@@ -33,3 +59,6 @@ sphinx:
     autodoc_member_order: bysource
     autodoc_typehints: none
     suppress_warnings: ["mystnb.unknown_mime_type"]
+    bibtex_reference_style: author_year
+    math_numfig: true
+    numfig: true

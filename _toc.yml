@@ -19,4 +19,5 @@ parts:
       - file: book/ledger
   - caption: Reference
     chapters:
+      - file: book/references
       - file: book/api

@@ -19,4 +19,5 @@ dependencies:
   - pyyaml=6.0.4
   - packaging=26.4
   - pip:
+      - django-static-mathjax==3.2.2.1   # not on conda-forge; MathJax served offline by the book
       - -e .

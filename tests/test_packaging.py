@@ -32,6 +32,11 @@ def conda_pins():
         if isinstance(dep, str):
             name, _, version = dep.partition("=")
             pins[canonicalize_name(name)] = version.lstrip("=")
+        elif isinstance(dep, dict):  # the pip: section, for packages conda-forge does not have
+            for line in dep.get("pip", []):
+                m = re.match(r"^([A-Za-z0-9_.\-]+)==(\S+)", line)
+                if m:
+                    pins[canonicalize_name(m.group(1))] = m.group(2)
     return pins
 
 
