@@ -60,5 +60,7 @@ sphinx:
     autodoc_typehints: none
     suppress_warnings: ["mystnb.unknown_mime_type"]
     bibtex_reference_style: author_year
+    html_static_path: [book/_static]
+    html_css_files: [custom.css]
     math_numfig: true
     numfig: true
