@@ -2,7 +2,10 @@
 format: jb-book
 root: book/intro
 parts:
-  - caption: Solitons (Section 4)
+  - caption: Polygons (Sections 2 and 3)
+    chapters:
+      - file: book/polygons
+  - caption: Solitons (Sections 4 and 7)
     chapters:
       - file: book/self_intersection
       - file: book/convergence

@@ -1,24 +1,8 @@
-"""Shared fixtures and Hypothesis strategies; dense reference operators from curvelib.verification.
-
-The dense matrices are built directly from the definitions of the paper (difference
-quotients, Euclidean adjoints, least-squares inverses on the stated domains),
-independently of the O(n) cumulative-sum kernels they check.
-"""
+"""Shared fixtures and the Hypothesis profiles (helpers live in ``support.py``)."""
 
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, settings
-from hypothesis import strategies as st
-from hypothesis.extra.numpy import arrays
-
-from curvelib.verification import (  # noqa: F401  (re-exported for the tests)
-    dense_cometric_weights,
-    dense_d_s,
-    dense_momentum_matrix,
-    difference_matrix,
-    lstsq_inverse,
-    random_polygon,
-)
 
 # Reproducible property tests in CI; `pytest --hypothesis-profile=explore` searches wider.
 settings.register_profile("default", derandomize=True, max_examples=40, deadline=None,
@@ -30,26 +14,3 @@ settings.load_profile("default")
 @pytest.fixture
 def rng():
     return np.random.default_rng(20170214)
-
-
-@st.composite
-def polygons(draw, min_n=3, max_n=12, dims=(2, 3)):
-    """Hypothesis strategy: mean-zero polygons whose edges are not too short."""
-    d = draw(st.sampled_from(dims))
-    n = draw(st.integers(min_n, max_n))
-    noise = draw(arrays(np.float64, (n, d), elements=st.floats(-0.25, 0.25)))
-    theta = 2 * np.pi * np.arange(n) / n
-    c = np.zeros((n, d))
-    c[:, 0], c[:, 1] = np.cos(theta), np.sin(theta)
-    c = c + noise
-    c -= c.mean(axis=0)
-    return c
-
-
-def vertex_fields(shape):
-    return arrays(np.float64, shape, elements=st.floats(-2, 2))
-
-
-# The dense references live in curvelib.verification (the book's ledger uses them too).
-def lengths(c):
-    return np.linalg.norm(np.roll(c, -1, axis=0) - c, axis=1)

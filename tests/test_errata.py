@@ -5,7 +5,7 @@ Each test reproduces the failure of the printed statement and checks the correct
 
 import numpy as np
 import pytest
-from conftest import dense_cometric_weights, dense_momentum_matrix, random_polygon
+from support import dense_cometric_weights, dense_momentum_matrix, random_polygon
 
 import curvelib as cl
 

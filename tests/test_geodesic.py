@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from conftest import dense_momentum_matrix, random_polygon
+from support import dense_momentum_matrix, random_polygon
 
 import curvelib as cl
 

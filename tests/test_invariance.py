@@ -1,7 +1,7 @@
 """Invariance of the metric and equivariance of the geodesic equation (Hypothesis properties)."""
 
 import numpy as np
-from conftest import polygons, vertex_fields
+from support import polygons, vertex_fields
 from hypothesis import given
 from hypothesis import strategies as st
 from scipy.stats import special_ortho_group
@@ -56,7 +56,7 @@ def test_extended_cometric_relabelling(c, seed):
 
 
 def test_shoot_equivariance(rng):
-    from conftest import random_polygon
+    from support import random_polygon
 
     c0 = random_polygon(rng, 7, 3)
     u0 = cl.pi_1(rng.normal(size=(7, 3)))

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from conftest import dense_cometric_weights, dense_momentum_matrix, polygons, random_polygon
+from support import dense_cometric_weights, dense_momentum_matrix, polygons, random_polygon
 from hypothesis import given
 
 import curvelib as cl

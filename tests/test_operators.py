@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from conftest import dense_d_s, difference_matrix, lengths, lstsq_inverse, random_polygon
+from support import dense_d_s, difference_matrix, lengths, lstsq_inverse, random_polygon
 
 import curvelib as cl
 

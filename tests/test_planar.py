@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from conftest import random_polygon
+from support import random_polygon
 
 import curvelib as cl
 from curvelib import planar

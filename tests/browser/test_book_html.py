@@ -10,7 +10,7 @@ from urllib.parse import urljoin, urlparse
 
 import pytest
 import yaml
-from conftest import HTML, ROOT, SCREENSHOTS
+from browser_support import HTML, ROOT, SCREENSHOTS
 
 
 def toc_pages():

@@ -17,7 +17,7 @@ import urllib.request
 from pathlib import Path
 
 import pytest
-from conftest import ROOT, SCREENSHOTS
+from browser_support import ROOT, SCREENSHOTS
 
 BOOK = ROOT / "book"
 WIDGET_NOTEBOOKS = sorted(p.name for p in BOOK.glob("*.ipynb")
