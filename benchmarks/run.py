@@ -14,7 +14,7 @@ import time
 import numpy as np
 
 import curvelib as cl
-from curvelib.geodesic import _acceleration_cm
+from curvelib.geodesic import _AccelerationWorkspace
 
 
 def median_time(fn, repeat=7, number=1):
@@ -62,10 +62,11 @@ def bench_acceleration(sizes):
     for n in sizes:
         c, u = smooth_curve(n)
         ccm, ucm = np.ascontiguousarray(c.T), np.ascontiguousarray(u.T)
-        np.testing.assert_allclose(_acceleration_cm(ccm, ucm)[0].T, baseline_acceleration(c, u), rtol=1e-9, atol=1e-9)
-        rep = 5 if n >= 10**6 else 15
+        kernel = _AccelerationWorkspace(2, n)  # as inside shoot: buffers reused across evaluations
+        np.testing.assert_allclose(kernel(ccm, ucm)[0].T, baseline_acceleration(c, u), rtol=1e-9, atol=1e-9)
+        rep = 7 if n >= 10**6 else 21
         t_api = median_time(lambda: cl.geodesic_acceleration(c, u), repeat=rep)
-        t_kernel = median_time(lambda: _acceleration_cm(ccm, ucm), repeat=rep)
+        t_kernel = median_time(lambda: kernel(ccm, ucm), repeat=rep)
         t_base = median_time(lambda: baseline_acceleration(c, u), repeat=rep)
         rows.append((n, t_kernel, t_base))
         print(f"{n:>9} {1e3 * t_api:>12.3f} {1e9 * t_api / n:>10.1f} {1e3 * t_base:>12.3f} {t_base / t_kernel:>7.2f}"
@@ -79,7 +80,8 @@ def bench_acceleration(sizes):
     floor = 48 / bw * 1e9
     print(f"memory bandwidth (numpy copy) ~ {bw / 1e9:.1f} GB/s: reading c, u and writing the result "
           f"takes >= {floor:.2f} ns/vertex; the kernel at n = {int(ns[-1])} is {1e9 * tk[-1] / ns[-1] / floor:.0f}x that floor")
-    print("(ratio = baseline / coordinate-major kernel as used inside shoot; the API column adds the (n, d) -> (d, n) copies)")
+    print("(ratio = baseline / the coordinate-major kernel as used inside shoot, buffers reused; the API column adds\n"
+          " input validation, the (n, d) -> (d, n) copies and fresh buffers)")
 
 
 def measure_bandwidth(n=2 * 10**7):
@@ -110,9 +112,27 @@ def bench_shoot(n=10**5):
     res = cl.shoot(c, u, [0.0, 1.0], rtol=1e-8)
     wall = time.perf_counter() - t0
     ccm, ucm = np.ascontiguousarray(c.T), np.ascontiguousarray(u.T)
-    t_rhs = median_time(lambda: _acceleration_cm(ccm, ucm), repeat=7)
+    kernel = _AccelerationWorkspace(2, n)
+    t_rhs = median_time(lambda: kernel(ccm, ucm), repeat=7)
     print(f"n = {n}, T = 1, rtol = 1e-8: {wall:.2f} s, status {res.status}, {res.nfev} rhs evaluations, "
           f"{1e3 * wall / res.nfev:.2f} ms per evaluation (acceleration alone {1e3 * t_rhs:.2f} ms)")
+
+
+def bench_planar(n=10**4):
+    print("\n## exact_planar_geodesic vs shoot, d = 2")
+    from curvelib.planar import exact_planar_geodesic
+
+    c, u = smooth_curve(n)
+    t = np.linspace(0.0, 1.0, 11)
+    numeric = cl.shoot(c, u, t, rtol=1e-10, atol=1e-12)
+    t_shoot = median_time(lambda: cl.shoot(c, u, t, rtol=1e-10, atol=1e-12), repeat=3)
+    t_exact = median_time(lambda: exact_planar_geodesic(c, u, t), repeat=7)
+    exact = exact_planar_geodesic(c, u, t)
+    err = np.abs(exact.c - numeric.c).max()
+    per_time = median_time(lambda: exact_planar_geodesic(c, u, t[:2]), repeat=7) / 2
+    print(f"n = {n}, 11 times in [0, 1]: closed form {1e3 * t_exact:.1f} ms, shoot (rtol 1e-10, {numeric.nfev} "
+          f"evaluations) {1e3 * t_shoot:.1f} ms: ratio {t_shoot / t_exact:.0f}x; the two agree to {err:.1e}; "
+          f"{1e6 * per_time / n:.2f} us per vertex and time")
 
 
 def bench_widget():
@@ -144,6 +164,7 @@ def main():
     bench_acceleration(sizes)
     bench_velocity()
     bench_shoot(10**4 if args.quick else 10**5)
+    bench_planar(10**3 if args.quick else 10**4)
     bench_widget()
 
 

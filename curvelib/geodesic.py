@@ -24,7 +24,7 @@ from scipy.integrate import solve_ivp
 
 from ._validation import as_polygon, as_times, as_vertex_field
 from .metric import metric
-from .operators import _edges, _lengths
+from .operators import _column_mean, _edges, _lengths
 
 __all__ = ["geodesic_acceleration", "shoot", "GeodesicResult"]
 
@@ -38,51 +38,72 @@ def _edge_diff_cm(x: np.ndarray, out: np.ndarray) -> np.ndarray:
     return out
 
 
-def _acceleration_cm(c: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Right-hand side of Thm ``thm:g:geo`` on coordinate-major ``(d, n)`` arrays.
+class _AccelerationWorkspace:
+    """Right-hand side of Thm ``thm:g:geo`` on coordinate-major ``(d, n)`` arrays, with reused buffers.
 
-    Returns ``(acceleration, ell)``: the acceleration, shape ``(d, n)``, and the edge
-    lengths, shape ``(n,)`` (reused by callers for events and energies).
+    Every temporary lives in a buffer allocated once (per :func:`shoot` call), so the
+    solver's many evaluations do not pay for fresh memory (page faults dominate otherwise
+    at large n).  Calling the workspace returns ``(acceleration, ell)``, views of its
+    buffers, valid until the next call: shape ``(d, n)`` and ``(n,)``.
     """
-    d, n = c.shape
-    e = _edge_diff_cm(c, np.empty_like(c))
-    du = _edge_diff_cm(u, np.empty_like(u))
-    # Per-edge scalars, accumulated coordinate by coordinate (d is small).
-    ell2 = e[0] * e[0]
-    ed = e[0] * du[0]
-    dd = du[0] * du[0]
-    for k in range(1, d):
-        ell2 += e[k] * e[k]
-        ed += e[k] * du[k]
-        dd += du[k] * du[k]
-    ell = np.sqrt(ell2)
-    length = ell.sum()
-    inv_ell = 1.0 / ell
-    g_cu = np.dot(ed, inv_ell) / length  # G_c(c, u)
-    g_uu = np.dot(dd, inv_ell) / length  # G_c(u, u)
-    # m^i = w^i * ell^i with w the argument of D_s^{-1} pi_0 in Thm g:geo:
-    # m = (<e,du> du - |du|^2 e / 2) / ell^2.  pi_0 then D_s^{-1} gives
-    # cumsum(m - ell * sum(m) / L) shifted by one and centred.
-    inv_ell2 = inv_ell * inv_ell
-    ed *= inv_ell2
-    dd *= -0.5 * inv_ell2
-    acc = np.empty_like(c)
-    m = np.empty(n)
-    for k in range(d):
-        np.multiply(ed, du[k], out=m)
-        m += dd * e[k]
-        m -= ell * (m.sum() / length)
-        row = acc[k]
-        row[0] = 0.0
-        np.cumsum(m[:-1], out=row[1:])
-        row -= row.mean()
-        row += g_cu * u[k]
-        row -= (0.5 * g_uu) * c[k]
-    return acc, ell
+
+    def __init__(self, d: int, n: int):
+        self.e, self.du, self.acc = (np.empty((d, n)) for _ in range(3))
+        self.ell, self.ed, self.dd, self.m, self.tmp, self.inv = (np.empty(n) for _ in range(6))
+
+    def __call__(self, c: np.ndarray, u: np.ndarray):
+        d = c.shape[0]
+        e, du, ell, ed, dd, m, tmp, inv, acc = (self.e, self.du, self.ell, self.ed, self.dd, self.m, self.tmp,
+                                                 self.inv, self.acc)
+        _edge_diff_cm(c, e)
+        _edge_diff_cm(u, du)
+        # Per-edge scalars |e|^2, <e, du>, |du|^2, accumulated coordinate by coordinate (d is small).
+        np.multiply(e[0], e[0], out=ell)
+        np.multiply(e[0], du[0], out=ed)
+        np.multiply(du[0], du[0], out=dd)
+        for k in range(1, d):
+            np.multiply(e[k], e[k], out=tmp)
+            ell += tmp
+            np.multiply(e[k], du[k], out=tmp)
+            ed += tmp
+            np.multiply(du[k], du[k], out=tmp)
+            dd += tmp
+        np.sqrt(ell, out=ell)
+        length = ell.sum()
+        np.divide(1.0, ell, out=inv)
+        g_cu = np.dot(ed, inv) / length  # G_c(c, u)
+        g_uu = np.dot(dd, inv) / length  # G_c(u, u)
+        # m^i = w^i * ell^i with w the argument of D_s^{-1} pi_0 in Thm g:geo:
+        # m = (<e,du> du - |du|^2 e / 2) / ell^2.  pi_0 then D_s^{-1} gives
+        # cumsum(m - ell * sum(m) / L) shifted by one and centred.
+        np.multiply(inv, inv, out=inv)
+        ed *= inv
+        dd *= inv
+        dd *= -0.5
+        for k in range(d):
+            np.multiply(ed, du[k], out=m)
+            np.multiply(dd, e[k], out=tmp)
+            m += tmp
+            np.multiply(ell, m.sum() / length, out=tmp)
+            m -= tmp
+            row = acc[k]
+            row[0] = 0.0
+            np.cumsum(m[:-1], out=row[1:])
+            row -= row.mean()
+            np.multiply(u[k], g_cu, out=tmp)
+            row += tmp
+            np.multiply(c[k], 0.5 * g_uu, out=tmp)
+            row -= tmp
+        return acc, ell
+
+
+def _acceleration_cm(c: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """One evaluation of Thm ``thm:g:geo`` on ``(d, n)`` arrays with a fresh workspace."""
+    return _AccelerationWorkspace(*c.shape)(c, u)
 
 
 def _check_mean_zero(x: np.ndarray, name: str, scale: float) -> None:
-    mean = x.mean(axis=0)
+    mean = _column_mean(x)
     if np.any(np.abs(mean) > _MEAN_RTOL * max(scale, 1e-300)):
         raise ValueError(
             f"{name} must have zero mean (the geodesic equation of Thm g:geo lives on P^1_0); "
@@ -112,13 +133,18 @@ def geodesic_acceleration(c, u) -> np.ndarray:
         the equation's term :math:`-\frac12 G_c(u,u)c` is only meaningful on
         :math:`\mathcal P^1_0`), or on invalid shapes/values.
     """
-    c = as_polygon(c)
+    # Edge lengths are checked on the kernel's own output (one pass fewer than as_polygon's check).
+    c = as_polygon(c, check_edges=False)
     u = as_vertex_field(u, c.shape, "u")
     scale = float(np.abs(c).max())
     _check_mean_zero(c, "c", scale)
     # Means below 1e-10 * max(|u|, 1e-4 |c|) count as round-off (e.g. u = pi_1 of a constant).
     _check_mean_zero(u, "u", max(float(np.abs(u).max()), 1e-4 * scale))
-    acc, _ = _acceleration_cm(np.ascontiguousarray(c.T), np.ascontiguousarray(u.T))
+    acc, ell = _acceleration_cm(np.ascontiguousarray(c.T), np.ascontiguousarray(u.T))
+    if not ell.min() > 1e-14 * scale:
+        i = int(np.argmin(ell))
+        raise ValueError(f"c has a zero-length edge {i} (vertex {i} coincides with vertex {(i + 1) % len(c)}); "
+                         "a polygon with a collapsed edge is not an immersion")
     return acc.T.copy()
 
 
@@ -221,8 +247,10 @@ def shoot(c0, u0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = 
     c0, u0 = np.ascontiguousarray(c0.T), np.ascontiguousarray(u0.T)
     nd = n * d
 
+    workspace = _AccelerationWorkspace(d, n)
+
     def rhs(_t, y):
-        acc, _ = _acceleration_cm(y[:nd].reshape(d, n), y[nd:].reshape(d, n))
+        acc, _ = workspace(y[:nd].reshape(d, n), y[nd:].reshape(d, n))
         return np.concatenate((y[nd:], acc.ravel()))
 
     y0 = np.concatenate((c0.ravel(), u0.ravel()))

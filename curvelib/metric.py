@@ -133,10 +133,29 @@ def extended_cometric(c) -> np.ndarray:
     return K
 
 
+def _velocity_cm(ell: np.ndarray, A: np.ndarray) -> np.ndarray:
+    r"""Kernel of :func:`velocity` on a coordinate-major covector ``A`` (shape ``(d, n)``, overwritten).
+
+    ``L * D_s^{-1}((D_s^*)^{-1}(alpha - mean) / ds)``: rows are contiguous, so each cumulative
+    sum and product streams through memory (the ``(n, d)`` layout is several times slower).
+    """
+    n = ell.size
+    A -= (A.sum(axis=1) / n)[:, None]          # iota_1^*: remove the mean
+    np.cumsum(A, axis=1, out=A)                 # A^m = sum_{j <= m} alpha^j
+    length = ell.sum()
+    np.subtract(((A @ ell) / length)[:, None], A, out=A)   # (D_s^*)^{-1} alpha / ds
+    A *= ell
+    h = np.empty_like(A)
+    h[:, 0] = 0.0
+    np.cumsum(A[:, :-1], axis=1, out=h[:, 1:])  # D_s^{-1}: exclusive cumulative sum ...
+    h -= (h.sum(axis=1) / n)[:, None]           # ... made mean-zero
+    h *= length
+    return h
+
+
 def _velocity(ell: np.ndarray, alpha: np.ndarray) -> np.ndarray:
-    r"""Kernel of :func:`velocity`: ``L * D_s^{-1}((D_s^*)^{-1}(alpha - mean)/ds)``."""
-    a = _d_s_adjoint_inverse_over_ds(ell, alpha - _column_mean(alpha))
-    return ell.sum() * _d_s_inverse(ell, a)
+    """:func:`velocity` for an ``(n, d)`` covector and precomputed edge lengths."""
+    return _velocity_cm(ell, np.array(alpha.T, order="C")).T
 
 
 def velocity(c, alpha) -> np.ndarray:
@@ -161,5 +180,18 @@ def velocity(c, alpha) -> np.ndarray:
         The mean-zero velocity ``h`` with ``momentum(c, h) == alpha - alpha.mean(0)``;
         equals ``extended_cometric(c) @ alpha``.
     """
-    c, alpha = _validated(c, ("alpha", alpha))
-    return _velocity(_lengths(_edges(c)), alpha)
+    c = as_polygon(c, check_edges=False)        # the edges are checked below, on the kernel's lengths
+    alpha = as_vertex_field(alpha, c.shape, "alpha")
+    cT = np.ascontiguousarray(c.T)
+    e = np.empty_like(cT)
+    np.subtract(cT[:, 1:], cT[:, :-1], out=e[:, :-1])
+    np.subtract(cT[:, 0], cT[:, -1], out=e[:, -1])
+    ell = e[0] * e[0]
+    for k in range(1, len(e)):
+        ell += e[k] * e[k]
+    np.sqrt(ell, out=ell)
+    if not ell.min() > 1e-14 * np.abs(cT).max():
+        i = int(np.argmin(ell))
+        raise ValueError(f"c has a zero-length edge {i} (vertex {i} coincides with vertex {(i + 1) % len(ell)}); "
+                         "a polygon with a collapsed edge is not an immersion")
+    return _velocity_cm(ell, np.array(alpha.T, order="C")).T

@@ -84,12 +84,13 @@ def basic_mapping(w) -> np.ndarray:
     ndarray, shape (n, 2) or (T, n, 2)
         The mean-zero polygon.
     """
-    w = np.asarray(w)
+    w = np.asarray(w, dtype=complex)
     n = w.shape[-1]
-    edges = (2 * np.pi / n) * w**2 / 2
-    z = np.concatenate([np.zeros(w.shape[:-1] + (1,), complex), np.cumsum(edges[..., :-1], axis=-1)], axis=-1)
+    z = np.empty(w.shape, complex)
+    z[..., 0] = 0.0
+    np.cumsum((np.pi / n) * w[..., :-1] ** 2, axis=-1, out=z[..., 1:])   # edges dtheta * w^2 / 2
     z -= z.mean(axis=-1, keepdims=True)
-    return np.stack([z.real, z.imag], axis=-1)
+    return z.view(float).reshape(w.shape + (2,))      # (re, im) pairs, no copy
 
 
 def _cone_geodesic(x0, dx0, weights, t, flat=False):
@@ -121,8 +122,9 @@ def _cone_geodesic(x0, dx0, weights, t, flat=False):
         r, tau = r0 * np.exp(rho * t), t
     block = np.block([[A, -S], [np.eye(2), A]])
     M = np.stack([expm(tk * block)[:, :2] @ expm(-tk * A) for tk in tau])   # (T, 4, 2)
-    Y = np.einsum("mk,tkj->tmj", np.hstack([Y0, Yd]), M)
-    return r[:, None, None] * Y / sw
+    Y = np.hstack([Y0, Yd]) @ M                    # (m, 4) @ (T, 4, 2) -> (T, m, 2), BLAS per time
+    Y *= (r[:, None] / sw[:, 0])[:, :, None]       # x = r y = r Y / sqrt(2 weights), in place
+    return Y
 
 
 @dataclass
@@ -177,7 +179,7 @@ def exact_planar_geodesic(c0, u0, t, *, collapse_tol: float = 1e-8, scale_invari
 
     def w_at(times):
         x = _cone_geodesic(x0, dx0, weights, np.asarray(times, float) - t[0], flat=not scale_invariant)
-        return x[..., 0] + 1j * x[..., 1]
+        return np.ascontiguousarray(x).view(complex)[..., 0]      # (e, f) pairs as e + i f
 
     w = w_at(t)
     t_collapse = _first_collapse(w_at, t, w, collapse_tol)
@@ -195,8 +197,9 @@ def _first_collapse(w_at, t, w, tol):
     """First time in [t[0], t[-1]] at which some |w_i(t)|^2 / sum_j |w_j(t)|^2 drops below ``tol``.
 
     ``w`` (T, n) are the sampled values.  Between two samples each w_i(t) is a smooth path in
-    C; where the chord between the samples passes close to 0 (or an endpoint is small), the
-    minimum of |w_i|^2 is located by a bounded scalar minimization of the exact formula.
+    C; where the chord between the samples passes within ``1e3 * tol`` of 0, the minimum of
+    |w_i|^2 is located by a bounded scalar minimization of the exact formula.  (A collapse
+    between samples whose chord stays farther from 0 is not resolved by the sampling.)
     """
     from scipy.optimize import brentq, minimize_scalar
 
@@ -204,14 +207,21 @@ def _first_collapse(w_at, t, w, tol):
         wk = w_at([tk])[0]
         return abs(wk[i]) ** 2 / np.sum(np.abs(wk) ** 2)
 
-    total = np.sum(np.abs(w) ** 2, axis=1)
-    if np.any(np.abs(w[0]) ** 2 / total[0] < tol):
+    w2 = w.real**2 + w.imag**2
+    total = w2.sum(axis=1)
+    if np.any(w2[0] / total[0] < tol):
         return float(t[0])
+    # Only chords that come within 1e3 * tol of zero can hide a collapse between two samples
+    # (a normal edge of an n-gon has a ratio of about 1/n); a chord can dip below its endpoints
+    # only where they point in opposite half-planes, so the rest is skipped cheaply.
     a, b = w[:-1], w[1:]
-    d = b - a
-    s = np.clip(-np.real(np.conj(a) * d) / np.maximum(np.abs(d) ** 2, 1e-300), 0, 1)
-    approach = np.abs(a + s * d) ** 2 / total[:-1, None]   # closest approach of each chord to 0
-    for k in np.flatnonzero(approach.min(axis=1) < max(1e3 * tol, 1e-3)):
+    k_idx, i_idx = np.nonzero((a.real * b.real + a.imag * b.imag < 0)
+                              | (np.minimum(w2[:-1], w2[1:]) / total[:-1, None] < 1e3 * tol))
+    ak, dk = a[k_idx, i_idx], b[k_idx, i_idx] - a[k_idx, i_idx]
+    s = np.clip(-np.real(np.conj(ak) * dk) / np.maximum(np.abs(dk) ** 2, 1e-300), 0, 1)
+    approach = np.full(a.shape, np.inf)
+    approach[k_idx, i_idx] = np.abs(ak + s * dk) ** 2 / total[k_idx]   # closest approach of each chord to 0
+    for k in np.flatnonzero(approach.min(axis=1) < 1e3 * tol):
         i = int(approach[k].argmin())
         res = minimize_scalar(lambda tk: ratio(tk, i), bounds=(t[k], t[k + 1]), method="bounded",
                               options={"xatol": 1e-12 * max(1.0, abs(t[k + 1]))})
