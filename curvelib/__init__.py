@@ -7,9 +7,9 @@ shape ``(n, d)``; see :mod:`curvelib.operators` for the conventions.
 
 from . import examples, planar, plotting, topology, unscaled
 from .conservation import angular_momentum, energy, linear_momentum, scaling_momentum
+from .examples import self_intersection, self_intersection_8, subdivide
 from .geodesic import GeodesicResult, geodesic_acceleration, shoot
 from .hamiltonian import HamiltonianResult, hamiltonian, hamiltonian_gradient, shoot_hamiltonian
-from .examples import self_intersection, self_intersection_8, subdivide
 from .metric import cometric, extended_cometric, metric, momentum, velocity
 from .operators import (
     curve_length,
@@ -25,7 +25,6 @@ from .operators import (
     tail_sums,
     times_ds,
 )
-
 from .solitons import grid, pair_momentum, point_masses
 from .topology import min_nonadjacent_distance, self_intersections, turning_number, winding_number
 

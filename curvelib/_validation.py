@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["as_polygon", "as_vertex_field", "as_times", "as_positive_scalar"]
+__all__ = ["as_polygon", "as_vertex_field", "as_times", "as_positive_scalar", "check_edge_lengths"]
 
 
 def _as_real_array(value, name: str) -> np.ndarray:
@@ -51,16 +51,17 @@ def as_polygon(c, name: str = "c", check_edges: bool = True) -> np.ndarray:
     _check_finite(arr, name)
     if check_edges:
         edges = np.roll(arr, -1, axis=0) - arr
-        lengths = np.sqrt(np.einsum("ij,ij->i", edges, edges))
-        scale = np.max(np.abs(arr)) if arr.size else 0.0
-        short = np.flatnonzero(lengths <= 1e-14 * max(scale, 1e-300))
-        if short.size:
-            i = int(short[0])
-            raise ValueError(
-                f"{name} has a zero-length edge {i} (vertex {i} coincides with vertex {(i + 1) % n}); "
-                "a polygon with a collapsed edge is not an immersion"
-            )
+        check_edge_lengths(np.sqrt(np.einsum("ij,ij->i", edges, edges)), float(np.max(np.abs(arr))), name)
     return arr
+
+
+def check_edge_lengths(lengths: np.ndarray, scale: float, name: str = "c") -> None:
+    """Raise a ``ValueError`` naming the first edge shorter than ``1e-14 * scale`` (a collapsed edge)."""
+    short = np.flatnonzero(~(lengths > 1e-14 * max(scale, 1e-300)))
+    if short.size:
+        i, n = int(short[0]), len(lengths)
+        raise ValueError(f"{name} has a zero-length edge {i} (vertex {i} coincides with vertex {(i + 1) % n}); "
+                         "a polygon with a collapsed edge is not an immersion")
 
 
 def as_vertex_field(h, shape: tuple, name: str = "h") -> np.ndarray:

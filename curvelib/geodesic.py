@@ -22,20 +22,13 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from ._validation import as_polygon, as_times, as_vertex_field
+from ._validation import as_polygon, as_times, as_vertex_field, check_edge_lengths
 from .metric import metric
-from .operators import _column_mean, _edges, _lengths
+from .operators import _column_mean, _edge_diff_cm, _edges, _lengths
 
 __all__ = ["geodesic_acceleration", "shoot", "GeodesicResult"]
 
 _MEAN_RTOL = 1e-10
-
-
-def _edge_diff_cm(x: np.ndarray, out: np.ndarray) -> np.ndarray:
-    """Cyclic forward differences along the vertex axis of a ``(d, n)`` array."""
-    np.subtract(x[:, 1:], x[:, :-1], out=out[:, :-1])
-    np.subtract(x[:, 0], x[:, -1], out=out[:, -1])
-    return out
 
 
 class _AccelerationWorkspace:
@@ -141,10 +134,7 @@ def geodesic_acceleration(c, u) -> np.ndarray:
     # Means below 1e-10 * max(|u|, 1e-4 |c|) count as round-off (e.g. u = pi_1 of a constant).
     _check_mean_zero(u, "u", max(float(np.abs(u).max()), 1e-4 * scale))
     acc, ell = _acceleration_cm(np.ascontiguousarray(c.T), np.ascontiguousarray(u.T))
-    if not ell.min() > 1e-14 * scale:
-        i = int(np.argmin(ell))
-        raise ValueError(f"c has a zero-length edge {i} (vertex {i} coincides with vertex {(i + 1) % len(c)}); "
-                         "a polygon with a collapsed edge is not an immersion")
+    check_edge_lengths(ell, scale, "c")
     return acc.T.copy()
 
 

@@ -13,15 +13,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import as_polygon, as_vertex_field
+from ._validation import as_polygon, as_vertex_field, check_edge_lengths
 from .operators import (
     _check_sum_zero,
-    _column_mean,
     _d_s_adjoint,
     _d_s_adjoint_inverse_over_ds,
-    _d_s_inverse,
+    _edge_diff_cm,
     _edges,
     _lengths,
+    _lengths_cm,
     _tail_sums,
 )
 
@@ -183,15 +183,6 @@ def velocity(c, alpha) -> np.ndarray:
     c = as_polygon(c, check_edges=False)        # the edges are checked below, on the kernel's lengths
     alpha = as_vertex_field(alpha, c.shape, "alpha")
     cT = np.ascontiguousarray(c.T)
-    e = np.empty_like(cT)
-    np.subtract(cT[:, 1:], cT[:, :-1], out=e[:, :-1])
-    np.subtract(cT[:, 0], cT[:, -1], out=e[:, -1])
-    ell = e[0] * e[0]
-    for k in range(1, len(e)):
-        ell += e[k] * e[k]
-    np.sqrt(ell, out=ell)
-    if not ell.min() > 1e-14 * np.abs(cT).max():
-        i = int(np.argmin(ell))
-        raise ValueError(f"c has a zero-length edge {i} (vertex {i} coincides with vertex {(i + 1) % len(ell)}); "
-                         "a polygon with a collapsed edge is not an immersion")
+    ell = _lengths_cm(_edge_diff_cm(cT, np.empty_like(cT)))
+    check_edge_lengths(ell, float(np.abs(cT).max()), "c")
     return _velocity_cm(ell, np.array(alpha.T, order="C")).T

@@ -49,6 +49,21 @@ def _edges(c: np.ndarray) -> np.ndarray:
     return e
 
 
+def _edge_diff_cm(x: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """Cyclic forward differences along the vertex axis of a coordinate-major ``(d, n)`` array."""
+    np.subtract(x[:, 1:], x[:, :-1], out=out[:, :-1])
+    np.subtract(x[:, 0], x[:, -1], out=out[:, -1])
+    return out
+
+
+def _lengths_cm(e: np.ndarray) -> np.ndarray:
+    """Edge lengths from coordinate-major edges ``(d, n)``, accumulated row by row (d is small)."""
+    ell = e[0] * e[0]
+    for k in range(1, len(e)):
+        ell += e[k] * e[k]
+    return np.sqrt(ell, out=ell)
+
+
 def _lengths(e: np.ndarray) -> np.ndarray:
     return np.sqrt(np.einsum("ij,ij->i", e, e))
 

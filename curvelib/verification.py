@@ -27,8 +27,18 @@ from .geodesic import geodesic_acceleration, shoot
 from .hamiltonian import hamiltonian, shoot_hamiltonian
 from .lddmm import gaussian_kernel
 from .metric import cometric, extended_cometric, metric, momentum, velocity
-from .operators import (curve_length, d_s, d_s_adjoint, d_s_adjoint_inverse, d_s_inverse, edge_lengths, pi_0,
-                        pi_1, tail_sums, times_ds)
+from .operators import (
+    curve_length,
+    d_s,
+    d_s_adjoint,
+    d_s_adjoint_inverse,
+    d_s_inverse,
+    edge_lengths,
+    pi_0,
+    pi_1,
+    tail_sums,
+    times_ds,
+)
 
 __all__ = ["random_polygon", "difference_matrix", "dense_d_s", "dense_momentum_matrix", "dense_cometric_weights",
            "lstsq_inverse", "mass_matrix", "Check", "LEDGER", "run_ledger"]

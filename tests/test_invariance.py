@@ -1,10 +1,10 @@
 """Invariance of the metric and equivariance of the geodesic equation (Hypothesis properties)."""
 
 import numpy as np
-from support import polygons, vertex_fields
 from hypothesis import given
 from hypothesis import strategies as st
 from scipy.stats import special_ortho_group
+from support import polygons, vertex_fields
 
 import curvelib as cl
 

@@ -2,8 +2,8 @@
 
 import numpy as np
 import pytest
-from support import dense_cometric_weights, dense_momentum_matrix, polygons, random_polygon
 from hypothesis import given
+from support import dense_cometric_weights, dense_momentum_matrix, polygons, random_polygon
 
 import curvelib as cl
 
