@@ -126,7 +126,7 @@ def bench_planar(n=10**4):
     t = np.linspace(0.0, 1.0, 11)
     numeric = cl.shoot(c, u, t, rtol=1e-10, atol=1e-12)
     t_shoot = median_time(lambda: cl.shoot(c, u, t, rtol=1e-10, atol=1e-12), repeat=3)
-    t_exact = median_time(lambda: exact_planar_geodesic(c, u, t), repeat=7)
+    t_exact = median_time(lambda: exact_planar_geodesic(c, u, t), repeat=15)
     exact = exact_planar_geodesic(c, u, t)
     err = np.abs(exact.c - numeric.c).max()
     per_time = median_time(lambda: exact_planar_geodesic(c, u, t[:2]), repeat=7) / 2

@@ -51,23 +51,28 @@ def _complex_edges(c):
     return e[:, 0] + 1j * e[:, 1]
 
 
+def _lift(c):
+    return np.sqrt(_complex_edges(c) * (len(c) / np.pi))          # sqrt(2 * edge / dtheta)
+
+
+def _lift_velocity(c, h, w):
+    return _complex_edges(h) * (len(c) / (2 * np.pi)) / w          # h_theta / w
+
+
 def lift(c) -> np.ndarray:
     r"""The lift :math:`w = \sqrt{2 c_\theta}` of a planar polygon (Lemma ``lem:basic``), shape ``(n,)``.
 
     ``w[i]`` is the (principal) square root of :math:`2(c^{i+1}-c^i)/\Delta\theta` on edge ``i``,
     :math:`\Delta\theta = 2\pi/n`; any choice of signs per edge lifts the same curve.
     """
-    c = _planar(c, "c")
-    n = len(c)
-    return np.sqrt(2 * _complex_edges(c) / (2 * np.pi / n))
+    return _lift(_planar(c, "c"))
 
 
 def lift_velocity(c, h) -> np.ndarray:
     r"""The lifted velocity :math:`\delta w = h_\theta / w` of a tangent vector ``h`` (shape ``(n, 2)``), shape ``(n,)``."""
     c = _planar(c, "c")
     h = as_vertex_field(h, c.shape, "h")
-    n = len(c)
-    return (_complex_edges(h) / (2 * np.pi / n)) / lift(c)
+    return _lift_velocity(c, h, _lift(c))
 
 
 def basic_mapping(w) -> np.ndarray:
@@ -121,7 +126,7 @@ def _cone_geodesic(x0, dx0, weights, t, flat=False):
     else:
         r, tau = r0 * np.exp(rho * t), t
     block = np.block([[A, -S], [np.eye(2), A]])
-    M = np.stack([expm(tk * block)[:, :2] @ expm(-tk * A) for tk in tau])   # (T, 4, 2)
+    M = expm(tau[:, None, None] * block)[:, :, :2] @ expm(-tau[:, None, None] * A)   # (T, 4, 2), stacked expm
     Y = np.hstack([Y0, Yd]) @ M                    # (m, 4) @ (T, 4, 2) -> (T, m, 2), BLAS per time
     Y *= (r[:, None] / sw[:, 0])[:, :, None]       # x = r y = r Y / sqrt(2 weights), in place
     return Y
@@ -172,9 +177,9 @@ def exact_planar_geodesic(c0, u0, t, *, collapse_tol: float = 1e-8, scale_invari
     t = as_times(t)
     n = len(c0)
     c0, u0 = c0 - c0.mean(axis=0), u0 - u0.mean(axis=0)
-    w0, dw0 = lift(c0), lift_velocity(c0, u0)
-    x0 = np.stack([w0.real, w0.imag], -1)
-    dx0 = np.stack([dw0.real, dw0.imag], -1)
+    w0 = _lift(c0)
+    dw0 = _lift_velocity(c0, u0, w0)
+    x0, dx0 = w0.view(float).reshape(n, 2), dw0.view(float).reshape(n, 2)    # (e, f) = (Re w, Im w)
     weights = np.full(n, 2 * np.pi / n)
 
     def w_at(times):
