@@ -5,7 +5,7 @@ elastic metric on spaces of curves" (arXiv:1702.04344).  Closed polygons are arr
 shape ``(n, d)``; see :mod:`curvelib.operators` for the conventions.
 """
 
-from . import examples, planar, plotting, topology, unscaled, verification
+from . import examples, planar, plotting, solitons, topology, unscaled, verification
 from .conservation import angular_momentum, energy, linear_momentum, scaling_momentum
 from .examples import self_intersection, self_intersection_8, subdivide
 from .geodesic import GeodesicResult, geodesic_acceleration, shoot
@@ -36,13 +36,13 @@ from .operators import (
 )
 from .planar import exact_planar_geodesic
 from .solitons import grid, pair_momentum, point_masses
-from .topology import min_nonadjacent_distance, self_intersections, turning_number, winding_number
+from .topology import close_far_pair, min_nonadjacent_distance, self_intersections, turning_number, winding_number
 
 __version__ = "0.1.0"
 
-__all__ = sorted([
+__all__ = [
     # modules
-    "examples", "planar", "plotting", "topology", "unscaled", "verification",
+    "examples", "planar", "plotting", "solitons", "topology", "unscaled", "verification",
     # Sections 2-3: operators, metric, cometric
     "curve_length", "d_s", "d_s_adjoint", "d_s_adjoint_inverse", "d_s_inverse", "divide_ds", "edge_lengths",
     "edge_vectors", "pi_0", "pi_1", "tail_sums", "times_ds", "metric", "momentum", "cometric",
@@ -51,8 +51,8 @@ __all__ = sorted([
     "GeodesicResult", "geodesic_acceleration", "shoot", "HamiltonianResult", "hamiltonian",
     "hamiltonian_gradient", "shoot_hamiltonian", "energy", "linear_momentum", "angular_momentum",
     "scaling_momentum", "grid", "point_masses", "pair_momentum", "self_intersection", "self_intersection_8",
-    "subdivide", "winding_number", "turning_number", "self_intersections", "min_nonadjacent_distance",
+    "subdivide", "winding_number", "turning_number", "self_intersections", "min_nonadjacent_distance", "close_far_pair",
     # Sections 6-7: landmarks and the basic mapping
     "LDDMMResult", "gaussian_kernel", "lddmm_hamiltonian", "lddmm_gradient", "lddmm_shoot",
     "momentum_from_velocity", "min_pairwise_distance", "exact_planar_geodesic",
-])
+]

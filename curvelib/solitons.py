@@ -16,7 +16,7 @@ from ._validation import as_polygon, as_vertex_field
 from .metric import momentum
 from .operators import _edges, _lengths
 
-__all__ = ["grid", "point_masses", "pair_momentum"]
+__all__ = ["grid", "point_masses", "pair_momentum", "random_trig_field"]
 
 
 def grid(n: int) -> np.ndarray:
@@ -79,3 +79,31 @@ def pair_momentum(c, h, k_theta, order: int = 10) -> float:
     integral = np.einsum("q,iqd->id", weights, values.reshape(n, order, d)) * half[:, None]
     ell = _lengths(_edges(c))
     return float(np.einsum("id,id,i->", _edges(h), integral, 1 / ell) / ell.sum())
+
+
+def random_trig_field(rng, d: int, modes: int = 5):
+    r"""A random smooth test field :math:`k(\theta) = \sum_{m \le M} a_m\cos m\theta + b_m\sin m\theta` and its derivative.
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+    d : int
+        Dimension of the values.
+    modes : int
+        Number of Fourier modes :math:`M`.
+
+    Returns
+    -------
+    k, k_theta : callable
+        Maps from angles ``(m,)`` to values ``(m, d)``, for :func:`pair_momentum`.
+    """
+    a, b = rng.normal(size=(2, modes, d))
+    m = np.arange(1, modes + 1)
+
+    def k(theta):
+        return np.cos(np.outer(theta, m)) @ a + np.sin(np.outer(theta, m)) @ b
+
+    def k_theta(theta):
+        return (-np.sin(np.outer(theta, m)) * m) @ a + (np.cos(np.outer(theta, m)) * m) @ b
+
+    return k, k_theta

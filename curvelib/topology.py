@@ -10,7 +10,7 @@ import numpy as np
 
 from ._validation import _as_real_array, as_polygon
 
-__all__ = ["winding_number", "turning_number", "min_nonadjacent_distance", "self_intersections"]
+__all__ = ["winding_number", "turning_number", "min_nonadjacent_distance", "self_intersections", "close_far_pair"]
 
 
 def winding_number(c, point=(0.0, 0.0)) -> int:
@@ -158,3 +158,31 @@ def _validate_path(c) -> np.ndarray:
             as_polygon(arr[k], f"c[{k}]", check_edges=False)
         return arr
     return as_polygon(arr, check_edges=False)
+
+
+def close_far_pair(c, min_gap=None):
+    r"""The two vertices closest in space among those far apart along the curve (Remark ``rem:l:interpretation``).
+
+    Parameters
+    ----------
+    c : array_like, shape (n, d)
+    min_gap : int, optional
+        Smallest number of edges between the two vertices along the curve (default ``n // 4``).
+
+    Returns
+    -------
+    i, j : int
+        Vertex indices, ``i < j``.
+    distance : float
+    """
+    c = as_polygon(c, check_edges=False)
+    n = len(c)
+    min_gap = n // 4 if min_gap is None else int(min_gap)
+    i, j = np.triu_indices(n, 1)
+    gap = np.minimum(j - i, n - (j - i))
+    dist = np.linalg.norm(c[i] - c[j], axis=1)
+    dist = np.where(gap >= min_gap, dist, np.inf)
+    if not np.isfinite(dist).any():
+        raise ValueError(f"no two vertices are min_gap = {min_gap} edges apart in a polygon with n = {n}")
+    k = int(np.argmin(dist))
+    return int(i[k]), int(j[k]), float(dist[k])

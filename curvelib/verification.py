@@ -39,9 +39,11 @@ from .operators import (
     tail_sums,
     times_ds,
 )
+from .topology import close_far_pair
 
 __all__ = ["random_polygon", "difference_matrix", "dense_d_s", "dense_momentum_matrix", "dense_cometric_weights",
-           "lstsq_inverse", "mass_matrix", "Check", "LEDGER", "run_ledger"]
+           "lstsq_inverse", "mass_matrix", "hamiltonian_hessian", "penrose_residuals", "extended_cometric_steps",
+           "Check", "LEDGER", "run_ledger"]
 
 
 # ----------------------------------------------------------------- dense references
@@ -235,12 +237,9 @@ def check_totally_geodesic():
 def check_soliton():
     rng, polys = _polygons(7, ((6, 2), (9, 2)))
     dev = 0.0
-    m = np.arange(1, 5)
     for c in polys:
         h = rng.normal(size=c.shape)
-        a, b = rng.normal(size=(2, 4, 2))
-        k = lambda th: np.cos(np.outer(th, m)) @ a + np.sin(np.outer(th, m)) @ b  # noqa: E731
-        kt = lambda th: (-np.sin(np.outer(th, m)) * m) @ a + (np.cos(np.outer(th, m)) * m) @ b  # noqa: E731
+        k, kt = solitons.random_trig_field(rng, c.shape[1], 4)
         theta, alpha = solitons.point_masses(c, h)
         value = solitons.pair_momentum(c, h, kt)
         dev = max(dev, abs(value - (alpha * k(theta)).sum()) / (np.abs(alpha).sum() * np.abs(k(theta)).max()))
@@ -255,17 +254,27 @@ def check_self_intersection():
                  _verdict(residual, 1e-12))
 
 
+def penrose_residuals(c):
+    r"""Residuals of the Penrose conditions of Lemma ``lem:h:pseudo`` for the polygon ``c``.
+
+    ``G`` is the dense momentum matrix (from the definition), ``K`` the closed formula of
+    Lemma ``lem:h:extended_cometric``; adjoints are Euclidean and, for the :math:`L^2(d\theta)`
+    product on :math:`\mathcal P^1` with Gram matrix ``W``, ``W^-1 X^T W``.  Returns a dict of
+    largest absolute residuals, relative to ``max|K| max|G|``.
+    """
+    n = len(c)
+    G, K, W = dense_momentum_matrix(c), extended_cometric(c), mass_matrix(n)
+    Wi = np.linalg.inv(W)
+    scale = max(np.abs(K).max() * np.abs(G).max(), 1.0)
+    res = {"GKG = G": G @ K @ G - G, "KGK = K": K @ G @ K - K, "(KG)^T = KG": (K @ G).T - K @ G,
+           "(GK)^T = GK": (G @ K).T - G @ K, "(KG)^* = KG in L^2(dtheta)": Wi @ (K @ G).T @ W - K @ G,
+           "(GK)^* = GK in L^2(dtheta)": W @ (G @ K).T @ Wi - G @ K}
+    return {name: float(np.abs(r).max() / scale) for name, r in res.items()}
+
+
 def check_pseudo_inverse():
     _, polys = _polygons(8)
-    dev = 0.0
-    for c in polys:
-        n = len(c)
-        G, K = dense_momentum_matrix(c), extended_cometric(c)
-        W = mass_matrix(n)  # L^2(dtheta) on P^1; its inverse is the dual product
-        Wi = np.linalg.inv(W)
-        for res in (G @ K @ G - G, K @ G @ K - K, (K @ G).T - K @ G, (G @ K).T - G @ K,
-                    Wi @ (K @ G).T @ W - K @ G, W @ (G @ K).T @ Wi - G @ K):
-            dev = max(dev, np.abs(res).max() / max(np.abs(K).max() * np.abs(G).max(), 1.0))
+    dev = max(max(penrose_residuals(c).values()) for c in polys)
     return Check(dev, "Penrose conditions, Euclidean and for the L^2(dtheta) product on P^1 (largest residual)",
                  _verdict(dev, 1e-10))
 
@@ -284,22 +293,35 @@ def check_extended_cometric():
                  "K_c(alpha, beta) = sum_ij K_ij(c) <alpha^i, beta^j>")
 
 
+def extended_cometric_steps(c):
+    r"""Relative residuals of the four steps in the proof of Lemma ``lem:h:extended_cometric``.
+
+    With :math:`\lambda^i = \sum_{j\ge i}\ell^j`, :math:`\kappa^i = \sum_{j\ge i} j\ell^j` and
+    :math:`W_{ij} = \lambda^1\lambda^{\max(i,j)} - \lambda^i\lambda^j` (1-based): Step 1
+    :math:`\sum_i\lambda^i = \kappa^1`; Step 2 :math:`\sum_{i>j}\lambda^i = \sum_{i>j}(i-j)\ell^i`;
+    Step 3 :math:`\sum_{ij}W_{ij} = \lambda^1\sum_k k^2\ell^k - (\kappa^1)^2` (``"step 3"``, corrected)
+    and with :math:`\lambda^k` as printed (``"step 3 as printed"``); Step 4
+    :math:`\sum_i W_{ij} = \lambda^1\kappa^j - \kappa^1\lambda^j`.  Residuals relative to :math:`\sum|W_{ij}|`.
+    """
+    n = len(c)
+    ell, lam = edge_lengths(c), tail_sums(c)
+    k = np.arange(1, n + 1)
+    kap = np.array([np.sum(k[i:] * ell[i:]) for i in range(n)])
+    W = dense_cometric_weights(c)
+    scale = np.abs(W).sum()
+    return {key: float(value) for key, value in {
+            "step 1": abs(lam.sum() - kap[0]) / scale,
+            "step 2": max(abs(lam[j + 1:].sum() - np.sum((k[j + 1:] - (j + 1)) * ell[j + 1:])) for j in range(n)) / scale,
+            "step 3": abs(W.sum() - (lam[0] * np.sum(k**2 * ell) - kap[0] ** 2)) / scale,
+            "step 3 as printed": abs(W.sum() - (lam[0] * np.sum(k**2 * lam) - kap[0] ** 2)) / abs(W.sum()),
+            "step 4": np.abs(W.sum(axis=0) - (lam[0] * kap - kap[0] * lam)).max() / scale}.items()}
+
+
 def check_extended_cometric_steps():
     _, polys = _polygons(10)
-    printed = np.inf
-    dev = 0.0
-    for c in polys:
-        n = len(c)
-        ell, lam = edge_lengths(c), tail_sums(c)
-        k = np.arange(1, n + 1)
-        kap = np.array([np.sum(k[i:] * ell[i:]) for i in range(n)])
-        W = dense_cometric_weights(c)
-        step1 = abs(lam.sum() - kap[0])
-        step2 = max(abs(lam[j + 1:].sum() - np.sum((k[j + 1:] - (j + 1)) * ell[j + 1:])) for j in range(n))
-        step4 = np.abs(W.sum(axis=0) - (lam[0] * kap - kap[0] * lam)).max()
-        step3 = abs(W.sum() - (lam[0] * np.sum(k**2 * ell) - kap[0] ** 2))
-        dev = max(dev, (step1 + step2 + step4 + step3) / abs(W).sum())
-        printed = min(printed, abs(W.sum() - (lam[0] * np.sum(k**2 * lam) - kap[0] ** 2)) / abs(W.sum()))
+    steps = [extended_cometric_steps(c) for c in polys]
+    dev = max(max(v for key, v in s.items() if key != "step 3 as printed") for s in steps)
+    printed = min(s["step 3 as printed"] for s in steps)
     return Check(printed, f"relative error of Step 3 as printed (Steps 1, 2, 4 and corrected 3 hold to {dev:.1e})",
                  _erratum(printed, dev, tol=1e-12), "Step 3 ends with lambda^1 sum_k k^2 ell^k - (kappa^1)^2")
 
@@ -329,14 +351,22 @@ def check_conservation():
                  _verdict(dev, 1e-8))
 
 
+def hamiltonian_hessian(q):
+    r"""The full ``(nd, nd)`` extended cometric as the Hessian in :math:`\alpha` of the O(n) Hamiltonian.
+
+    Independent of the closed formula of Lemma ``lem:h:extended_cometric``: :math:`H` is quadratic,
+    so the polarization :math:`H(e_a + e_b) - H(e_a) - H(e_b)` is its Hessian exactly.
+    """
+    n, d = np.shape(q)
+    basis = np.eye(n * d).reshape(n * d, n, d)
+    single = np.array([hamiltonian(q, e) for e in basis])
+    return np.array([[hamiltonian(q, a + b) for b in basis] for a in basis]) - single[:, None] - single[None, :]
+
+
 def check_landmark_cometric():
     rng = np.random.default_rng(13)
     q = random_polygon(rng, 8, 2)
-    n, d = q.shape
-    basis = np.eye(n * d).reshape(n * d, n, d)
-    single = np.array([hamiltonian(q, e) for e in basis])
-    full = np.array([[hamiltonian(q, a + b) for b in basis] for a in basis]) - single[:, None] - single[None, :]
-    dev = _rel(full, np.kron(extended_cometric(q), np.eye(d)))
+    dev = _rel(hamiltonian_hessian(q), np.kron(extended_cometric(q), np.eye(q.shape[1])))
     return Check(dev, "Hessian of H in alpha vs K(q) kron I_d (relative)", _verdict(dev, 1e-12))
 
 
@@ -408,7 +438,8 @@ def check_fig_selfintersection4():
 def check_fig_kernels3():
     theta = np.linspace(0, 2 * np.pi, 8000, endpoint=False)
     q = examples.equilateral_polygon(examples.peanut(theta, 0.85), 40, edge_length=0.3)
-    weight = float(gaussian_kernel(q)[10, 30])
+    i, j, _ = close_far_pair(q)
+    weight = float(gaussian_kernel(q)[i, j])
     return Check(weight, "Gaussian weight of the two marked points (close in space, far along the curve)",
                  "reproduced figure" if weight > 0.9 else "fails")
 

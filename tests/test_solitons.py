@@ -7,14 +7,6 @@ from support import random_polygon
 import curvelib as cl
 
 
-def trig_field(rng, d, modes=4):
-    a, b = rng.normal(size=(2, modes, d))
-    m = np.arange(1, modes + 1)
-    k = lambda th: np.cos(np.outer(th, m)) @ a + np.sin(np.outer(th, m)) @ b  # noqa: E731
-    k_theta = lambda th: (-np.sin(np.outer(th, m)) * m) @ a + (np.cos(np.outer(th, m)) * m) @ b  # noqa: E731
-    return k, k_theta
-
-
 @pytest.mark.parametrize("n,d", [(4, 2), (9, 2), (7, 3)])
 def test_momentum_is_point_masses(rng, n, d):
     c = random_polygon(rng, n, d)
@@ -22,7 +14,7 @@ def test_momentum_is_point_masses(rng, n, d):
     theta, alpha = cl.point_masses(c, h)
     np.testing.assert_allclose(theta, 2 * np.pi * np.arange(n) / n)
     for _ in range(3):
-        k, k_theta = trig_field(rng, d)
+        k, k_theta = cl.solitons.random_trig_field(rng, d, 4)
         assert cl.pair_momentum(c, h, k_theta) == pytest.approx((alpha * k(theta)).sum(), rel=1e-11, abs=1e-12)
 
 
@@ -32,6 +24,13 @@ def test_pairing_with_piecewise_linear_field_is_the_metric(rng):
     slopes = (np.roll(kv, -1, 0) - kv) / (2 * np.pi / 6)
     k_theta = lambda th: slopes[np.minimum((th / (2 * np.pi / 6)).astype(int), 5)]  # noqa: E731
     assert cl.pair_momentum(c, h, k_theta) == pytest.approx(cl.metric(c, h, kv), rel=1e-12)
+
+
+def test_random_trig_field_derivative(rng):
+    k, k_theta = cl.solitons.random_trig_field(rng, 3)
+    th = np.linspace(0, 2 * np.pi, 50)
+    np.testing.assert_allclose((k(th + 1e-6) - k(th - 1e-6)) / 2e-6, k_theta(th), atol=1e-7)
+    np.testing.assert_allclose(k(th[:1] + 2 * np.pi), k(th[:1]), atol=1e-12)
 
 
 def test_pair_momentum_validates_the_field(rng):

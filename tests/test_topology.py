@@ -84,3 +84,20 @@ def test_example_intersects_exactly_at_multiples_of_half_pi():
     np.testing.assert_array_equal(hits, np.isclose(np.sin(2 * t), 0, atol=1e-12))
     # Opposite sides of the rhombus are parallel unit segments at distance |sin 2t|.
     np.testing.assert_allclose(cl.min_nonadjacent_distance(c), np.abs(np.sin(2 * t)), atol=1e-14)
+
+
+def test_close_far_pair():
+    from curvelib.examples import equilateral_polygon, peanut
+
+    theta = np.linspace(0, 2 * np.pi, 4000, endpoint=False)
+    q = equilateral_polygon(peanut(theta, 0.85), 40, edge_length=0.3)
+    i, j, dist = cl.close_far_pair(q)
+    assert (i, j) == (10, 30)  # the two sides of the neck, by symmetry
+    assert dist == pytest.approx(np.linalg.norm(q[10] - q[30]))
+    # among pairs at least 10 edges apart nothing is closer (brute force)
+    for a in range(40):
+        for b in range(a + 1, 40):
+            if min(b - a, 40 - (b - a)) >= 10:
+                assert np.linalg.norm(q[a] - q[b]) >= dist - 1e-15
+    with pytest.raises(ValueError, match="no two vertices"):
+        cl.close_far_pair(SQUARE, min_gap=3)
