@@ -20,11 +20,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
+from ._integrate import check_tolerances, integrate
 from ._validation import as_polygon, as_times, as_vertex_field, check_edge_lengths
-from .metric import metric
-from .operators import _column_mean, _edge_diff_cm, _edges, _lengths
+from .conservation import energy
+from .operators import _column_mean, _edge_diff_cm, _edges, _lengths, _lengths_cm
 
 __all__ = ["geodesic_acceleration", "shoot", "GeodesicResult"]
 
@@ -185,17 +185,6 @@ class GeodesicResult:
         return self.status == "completed"
 
 
-def _collapse_event(d: int, n: int, tol: float):
-    def event(_t, y):
-        e = _edge_diff_cm(y[: d * n].reshape(d, n), np.empty((d, n)))
-        ell = np.sqrt(np.einsum("ij,ij->j", e, e))
-        return ell.min() / ell.sum() - tol
-
-    event.terminal = True
-    event.direction = -1
-    return event
-
-
 def shoot(c0, u0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = "DOP853",
           collapse_tol: float = 1e-8, **solver_options) -> GeodesicResult:
     r"""Solve the geodesic equation (Thm ``thm:g:geo``) from ``(c0, u0)`` with ``solve_ivp``.
@@ -228,48 +217,27 @@ def shoot(c0, u0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = 
     c0 = as_polygon(c0, "c0")
     u0 = as_vertex_field(u0, c0.shape, "u0")
     t = as_times(t)
-    if not np.isfinite(rtol) or rtol <= 0 or not np.isfinite(atol) or atol <= 0:
-        raise ValueError(f"rtol and atol must be finite and > 0, got rtol={rtol}, atol={atol}")
+    check_tolerances(rtol, atol)
     n, d = c0.shape
     centroid, drift = c0.mean(axis=0), u0.mean(axis=0)
     c0, u0 = c0 - centroid, u0 - drift
     scale = float(_lengths(_edges(c0)).sum())
-    c0, u0 = np.ascontiguousarray(c0.T), np.ascontiguousarray(u0.T)
     nd = n * d
-
     workspace = _AccelerationWorkspace(d, n)
 
     def rhs(_t, y):
         acc, _ = workspace(y[:nd].reshape(d, n), y[nd:].reshape(d, n))
         return np.concatenate((y[nd:], acc.ravel()))
 
-    y0 = np.concatenate((c0.ravel(), u0.ravel()))
-    if t.size == 1:
-        ys = y0[:, None]
-        ts, status, message, nfev, sol = t, "completed", "only the initial time was requested", 0, None
-    else:
-        sol = solve_ivp(rhs, (t[0], t[-1]), y0, method=method, t_eval=t, rtol=rtol,
-                        atol=atol * scale, events=_collapse_event(d, n, collapse_tol), **solver_options)
-        ts, ys, nfev = sol.t, sol.y, sol.nfev
-        if sol.status == 1:
-            status = "edge_collapse"
-            message = (f"an edge collapsed at t = {sol.t_events[0][0]:.6g} (shortest edge < "
-                       f"{collapse_tol:g} x length): the curve leaves the immersions")
-        elif sol.status == 0:
-            status, message = "completed", "all requested times reached"
-        else:
-            status, message = "solver_failure", f"solve_ivp failed: {sol.message}"
-    ts = np.asarray(ts)
-    c = ys[:nd].T.reshape(-1, d, n).transpose(0, 2, 1)
-    u = ys[nd:].T.reshape(-1, d, n).transpose(0, 2, 1)
-    if not (np.all(np.isfinite(c)) and np.all(np.isfinite(u))):  # pragma: no cover - defensive
-        keep = np.all(np.isfinite(c), axis=(1, 2)) & np.all(np.isfinite(u), axis=(1, 2))
-        first_bad = int(np.argmin(keep))
-        ts, c, u = ts[:first_bad], c[:first_bad], u[:first_bad]
-        status, message = "solver_failure", "non-finite values produced; truncated before them"
-    t_stop = float(sol.t_events[0][0]) if status == "edge_collapse" else (float(ts[-1]) if ts.size else float(t[0]))
-    energy = np.array([metric(ci, ui, ui) for ci, ui in zip(c, u)])
-    return GeodesicResult(t=ts, c=np.ascontiguousarray(c), u=np.ascontiguousarray(u), energy=energy,
-                          status=status, message=message, t_stop=t_stop, centroid=centroid, drift=drift,
-                          nfev=int(nfev), solver=sol)
+    def edge_lengths(y):
+        return _lengths_cm(_edge_diff_cm(y[:nd].reshape(d, n), np.empty((d, n))))
 
+    # The state is coordinate-major, (c^T, u^T) flattened, so that the kernel streams rows.
+    y0 = np.concatenate((c0.T.ravel(), u0.T.ravel()))
+    run = integrate(rhs, t, y0, rtol=rtol, atol=atol * scale, method=method, edge_lengths=edge_lengths,
+                    collapse_tol=collapse_tol, **solver_options)
+    c = np.ascontiguousarray(run.y[:, :nd].reshape(-1, d, n).transpose(0, 2, 1))
+    u = np.ascontiguousarray(run.y[:, nd:].reshape(-1, d, n).transpose(0, 2, 1))
+    return GeodesicResult(t=run.t, c=c, u=u, energy=np.asarray(energy(c, u), dtype=float).reshape(-1),
+                          status=run.status, message=run.message, t_stop=run.t_stop, centroid=centroid, drift=drift,
+                          nfev=run.nfev, solver=run.solver)

@@ -26,8 +26,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
+from ._integrate import check_tolerances, integrate
 from ._validation import as_polygon, as_times, as_vertex_field
 from .metric import _velocity
 from .operators import _column_mean, _d_s_adjoint, _edges, _lengths
@@ -161,29 +161,17 @@ def shoot_hamiltonian(c0, alpha0, t, *, rtol: float = 1e-10, atol: float = 1e-12
         dc = _velocity(_lengths(_edges(c)), alpha)
         return np.concatenate((dc.ravel(), -_grad_c(c, alpha).ravel()))
 
-    def collapse(_t, y):
-        ell = _lengths(_edges(y[:nd].reshape(n, d)))
-        return ell.min() / ell.sum() - collapse_tol
+    def edge_lengths(y):
+        return _lengths(_edges(y[:nd].reshape(n, d)))
 
-    collapse.terminal, collapse.direction = True, -1
     y0 = np.concatenate((c0.ravel(), alpha0.ravel()))
     length0 = float(_lengths(_edges(c0)).sum())
     atol_vec = np.concatenate((np.full(nd, atol * length0), np.full(nd, atol * max(np.abs(alpha0).max(), 1e-300))))
-    if t.size == 1:
-        ts, ys, status, message, nfev, sol = t, y0[:, None], "completed", "only the initial time was requested", 0, None
-    else:
-        sol = solve_ivp(rhs, (t[0], t[-1]), y0, method=method, t_eval=t, rtol=rtol, atol=atol_vec,
-                        events=collapse, **solver_options)
-        ts, ys, nfev = sol.t, sol.y, sol.nfev
-        if sol.status == 1:
-            status = "edge_collapse"
-            message = f"an edge collapsed at t = {sol.t_events[0][0]:.6g}: the curve leaves the immersions"
-        elif sol.status == 0:
-            status, message = "completed", "all requested times reached"
-        else:
-            status, message = "solver_failure", f"solve_ivp failed: {sol.message}"
-    c = ys[:nd].T.reshape(-1, n, d)
-    alpha = ys[nd:].T.reshape(-1, n, d)
+    check_tolerances(rtol, atol)
+    run = integrate(rhs, t, y0, rtol=rtol, atol=atol_vec, method=method, edge_lengths=edge_lengths,
+                    collapse_tol=collapse_tol, **solver_options)
+    c = run.y[:, :nd].reshape(-1, n, d)
+    alpha = run.y[:, nd:].reshape(-1, n, d)
     H = np.array([_hamiltonian(_lengths(_edges(ci)), ai) for ci, ai in zip(c, alpha)])
-    return HamiltonianResult(t=np.asarray(ts), c=c, alpha=alpha, hamiltonian=H, status=status,
-                             message=message, nfev=int(nfev), solver=sol)
+    return HamiltonianResult(t=run.t, c=c, alpha=alpha, hamiltonian=H, status=run.status,
+                             message=run.message, nfev=run.nfev, solver=run.solver)

@@ -15,9 +15,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import solve_ivp
 from scipy.spatial.distance import pdist
 
+from ._integrate import check_tolerances, integrate
 from ._validation import _as_real_array, _check_finite, as_positive_scalar, as_times, as_vertex_field
 
 __all__ = ["gaussian_kernel", "lddmm_hamiltonian", "lddmm_gradient", "momentum_from_velocity", "lddmm_shoot",
@@ -184,15 +184,10 @@ def lddmm_shoot(q0, p0, t, sigma=1.0, *, rtol=1e-10, atol=1e-12, method="DOP853"
     y0 = np.concatenate((q0.ravel(), p0.ravel()))
     atol_vec = np.concatenate((np.full(nd, atol * max(np.abs(q0).max(), 1e-300)),
                                np.full(nd, atol * max(np.abs(p0).max(), 1e-300))))
-    if t.size == 1:
-        ts, ys, status, message, nfev, sol = t, y0[:, None], "completed", "only the initial time was requested", 0, None
-    else:
-        sol = solve_ivp(rhs, (t[0], t[-1]), y0, method=method, t_eval=t, rtol=rtol, atol=atol_vec, **solver_options)
-        ts, ys, nfev = sol.t, sol.y, sol.nfev
-        status, message = ("completed", "all requested times reached") if sol.status == 0 else (
-            "solver_failure", f"solve_ivp failed: {sol.message}")
-    q = ys[:nd].T.reshape(-1, n, d)
-    p = ys[nd:].T.reshape(-1, n, d)
+    check_tolerances(rtol, atol)
+    run = integrate(rhs, t, y0, rtol=rtol, atol=atol_vec, method=method, **solver_options)
+    q = run.y[:, :nd].reshape(-1, n, d)
+    p = run.y[:, nd:].reshape(-1, n, d)
     H = np.array([_hamiltonian(qi, pi, sigma) for qi, pi in zip(q, p)])
-    return LDDMMResult(t=np.asarray(ts), q=q, p=p, hamiltonian=H, status=status, message=message,
-                       nfev=int(nfev), sigma=sigma, solver=sol)
+    return LDDMMResult(t=run.t, q=q, p=p, hamiltonian=H, status=run.status, message=run.message,
+                       nfev=run.nfev, sigma=sigma, solver=run.solver)

@@ -18,7 +18,8 @@ import numpy as np
 from matplotlib import animation
 from matplotlib.figure import Figure
 
-__all__ = ["plot_polygon", "update_polygon", "plot_snapshots", "plot_momenta", "animate", "path_arrays"]
+__all__ = ["plot_polygon", "update_polygon", "plot_snapshots", "plot_momenta", "animate", "path_arrays",
+           "plot_convergence"]
 
 
 def path_arrays(path):
@@ -220,3 +221,31 @@ def animate(paths, *, titles=None, frames=None, interval=60, panel_size=3.2, col
     anim = animation.FuncAnimation(fig, draw, frames=count, interval=interval, blit=False)
     anim._curvelib_figure = fig  # keep a reference: the Figure is not managed by pyplot
     return anim
+
+
+def plot_convergence(studies, title=""):
+    """Log-log errors of convergence studies (:class:`curvelib.planar.ConvergenceStudy`), one panel each.
+
+    Parameters
+    ----------
+    studies : dict
+        Panel name -> study.  Each panel shows the :math:`W^{1,\\infty}` error at ``T`` and over
+        :math:`[0, T]`, the vertex error, and reference slopes -1 (through the first
+        :math:`W^{1,\\infty}` error) and -2 (through the first vertex error).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig = Figure(figsize=(9, 3.4), layout="constrained")
+    axes = fig.subplots(1, len(studies), squeeze=False)[0]
+    for ax, (name, s) in zip(axes, studies.items()):
+        ns = np.asarray(s.ns, dtype=float)
+        ax.loglog(ns, s.error_T, "o-", label="$W^{1,\\infty}$ at $T$")
+        ax.loglog(ns, s.error_sup, "s--", ms=4, label="$W^{1,\\infty}$ over $[0,T]$")
+        ax.loglog(ns, s.vertex_error, "^-", label="vertices at $T$")
+        for p, start, style in ((1, s.error_T[0], ":"), (2, s.vertex_error[0], "-.")):
+            ax.loglog(ns, start * (ns / ns[0]) ** (-p), style, color="0.5", lw=1, label=f"slope $-{p}$")
+        ax.set(xlabel="n", ylabel="error", title=f"{title}: {name}" if title else name)
+    axes[0].legend(fontsize=8)
+    return fig

@@ -20,8 +20,8 @@ which the tests compare with :func:`unscaled_shoot`.
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
+from ._integrate import integrate
 from ._validation import as_polygon, as_times, as_vertex_field
 from .metric import _velocity, metric
 from .operators import _d_s_adjoint, _edges, _lengths
@@ -72,8 +72,7 @@ def unscaled_shoot(c0, u0, t, *, rtol=1e-10, atol=1e-12):
         c, u = y[: n * d].reshape(n, d), y[n * d:].reshape(n, d)
         return np.concatenate((u.ravel(), _acceleration(c, u).ravel()))
 
-    sol = solve_ivp(rhs, (t[0], t[-1]), np.concatenate((c0.ravel(), u0.ravel())), method="DOP853", t_eval=t,
-                    rtol=rtol, atol=atol * scale)
-    if sol.status != 0:
-        raise RuntimeError(f"solve_ivp failed: {sol.message}")
-    return sol.t, sol.y[: n * d].T.reshape(-1, n, d)
+    run = integrate(rhs, t, np.concatenate((c0.ravel(), u0.ravel())), rtol=rtol, atol=atol * scale, method="DOP853")
+    if run.status != "completed":
+        raise RuntimeError(run.message)
+    return run.t, run.y[:, : n * d].reshape(-1, n, d)

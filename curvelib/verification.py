@@ -136,79 +136,83 @@ def _polygons(seed=0, shapes=((5, 2), (9, 2), (8, 3))):
     return rng, [random_polygon(rng, n, d) for n, d in shapes]
 
 
+def _largest_deviation(deviations, seed, shapes=((5, 2), (9, 2), (8, 3))) -> float:
+    """Largest of the values ``deviations(rng, c)`` returns, over seeded random polygons of the given shapes."""
+    rng, polys = _polygons(seed, shapes)
+    return float(max(max(deviations(rng, c)) for c in polys))
+
+
 def check_operators():
-    rng, polys = _polygons(1)
-    dev = 0.0
-    for c in polys:
+    def deviations(rng, c):
         n, d = c.shape
         h = rng.normal(size=(n, d))
         k = pi_0(c, rng.normal(size=(n, d)))
         alpha = pi_1(rng.normal(size=(n, d)))
-        dev = max(dev, _rel(d_s(c, h), dense_d_s(c) @ h),
-                  _rel(d_s_inverse(c, k), lstsq_inverse(dense_d_s(c), k, np.ones(n) / n)),
-                  _rel(d_s_adjoint(c, h), dense_d_s(c).T @ h),
-                  _rel(d_s_adjoint_inverse(c, alpha), lstsq_inverse(dense_d_s(c).T, alpha, np.ones(n))))
+        D = dense_d_s(c)
+        return (_rel(d_s(c, h), D @ h), _rel(d_s_inverse(c, k), lstsq_inverse(D, k, np.ones(n) / n)),
+                _rel(d_s_adjoint(c, h), D.T @ h),
+                _rel(d_s_adjoint_inverse(c, alpha), lstsq_inverse(D.T, alpha, np.ones(n))))
+
+    dev = _largest_deviation(deviations, 1)
     return Check(dev, "largest relative deviation of D_s, D_s^-1, D_s^*, (D_s^*)^-1 from dense references",
                  _verdict(dev, 1e-10))
 
 
 def check_metric():
-    rng, polys = _polygons(2)
-    dev = 0.0
-    for c in polys:
+    def deviations(rng, c):
         h, k = rng.normal(size=(2,) + c.shape)
         a, b = pi_1(h), pi_1(k)
         M = dense_momentum_matrix(c)
-        dev = max(dev, abs(metric(c, h, k) - np.einsum("ij,ik,jk->", M, h, k)) / abs(metric(c, h, k)),
-                  _rel(momentum(c, h), M @ h),
-                  abs(cometric(c, a, b) - np.einsum("ij,ik,jk->", np.linalg.pinv(M), a, b)) / abs(cometric(c, a, b)),
-                  abs(cometric(c, a, b) - np.einsum("ij,ik,jk->", dense_cometric_weights(c), a, b)) / abs(cometric(c, a, b)))
+        dual = cometric(c, a, b)
+        return (_rel(np.einsum("ij,ik,jk->", M, h, k), metric(c, h, k)), _rel(momentum(c, h), M @ h),
+                _rel(np.einsum("ij,ik,jk->", np.linalg.pinv(M), a, b), dual),
+                _rel(np.einsum("ij,ik,jk->", dense_cometric_weights(c), a, b), dual))
+
+    dev = _largest_deviation(deviations, 2)
     return Check(dev, "metric, momentum and cometric against the dense double sums and pinv", _verdict(dev, 1e-9))
 
 
 def check_nondegenerate():
     _, polys = _polygons(3)
-    ratio = min(np.linalg.eigvalsh(dense_momentum_matrix(c))[1] / np.linalg.eigvalsh(dense_momentum_matrix(c))[-1]
-                for c in polys)
+    eigenvalues = [np.linalg.eigvalsh(dense_momentum_matrix(c)) for c in polys]
+    ratio = min(ev[1] / ev[-1] for ev in eigenvalues)
     return Check(ratio, "smallest ratio of the 2nd to the largest eigenvalue of G (kernel = constants only)",
                  _verdict(ratio, 1e-8, greater=True))
 
 
 def check_invariance():
-    rng, polys = _polygons(4)
-    dev = 0.0
-    for c in polys:
+    def deviations(rng, c):
         n, d = c.shape
         h, k = rng.normal(size=(2, n, d))
         g = metric(c, h, k)
         Q = np.linalg.qr(rng.normal(size=(d, d)))[0]
-        dev = max(dev, abs(metric(c @ Q.T, h @ Q.T, k @ Q.T) - g) / abs(g),
-                  abs(metric(3.7 * c, 3.7 * h, 3.7 * k) - g) / abs(g),
-                  abs(metric(examples.subdivide(c, 3), examples.subdivide(h, 3), examples.subdivide(k, 3)) - g) / abs(g))
+        sub = [examples.subdivide(x, 3) for x in (c, h, k)]
+        return (_rel(metric(c @ Q.T, h @ Q.T, k @ Q.T), g), _rel(metric(3.7 * c, 3.7 * h, 3.7 * k), g),
+                _rel(metric(*sub), g))
+
+    dev = _largest_deviation(deviations, 4)
     return Check(dev, "rotations, scalings, and reparametrization by subdivision leave G unchanged",
                  _verdict(dev, 1e-10))
 
 
 def check_appendix_b():
-    rng, polys = _polygons(16)
-    dev = 0.0
-    for c in polys:
+    def deviations(rng, c):
         h = rng.normal(size=c.shape)
         L = curve_length(c)
-        dev = max(dev, _rel(momentum(c, h), d_s_adjoint(c, times_ds(c, d_s(c, h))) / L))
         a, b = pi_1(rng.normal(size=c.shape)), pi_1(rng.normal(size=c.shape))
         ell = edge_lengths(c)[:, None]
         A, B = d_s_adjoint_inverse(c, a) / ell, d_s_adjoint_inverse(c, b) / ell
-        dev = max(dev, abs(L * np.sum(ell * A * B) - np.einsum("ij,ik,jk->", np.linalg.pinv(dense_momentum_matrix(c)),
-                                                               a, b)) / abs(cometric(c, a, b)))
+        pinv = np.linalg.pinv(dense_momentum_matrix(c))
+        return (_rel(momentum(c, h), d_s_adjoint(c, times_ds(c, d_s(c, h))) / L),
+                _rel(L * np.sum(ell * A * B), np.einsum("ij,ik,jk->", pinv, a, b)))
+
+    dev = _largest_deviation(deviations, 16)
     return Check(dev, "momentum = (1/L) D_s^*(D_s h ds) and G^-1 = L int <(D_s^*)^-1 a/ds, (D_s^*)^-1 b/ds> ds",
                  _verdict(dev, 1e-9))
 
 
 def check_geodesic_equation():
-    rng, polys = _polygons(5)
-    dev = 0.0
-    for c in polys:
+    def deviations(rng, c):
         u = pi_1(rng.normal(size=c.shape))
         eps = 1e-6
         grad = np.zeros_like(c)
@@ -217,32 +221,35 @@ def check_geodesic_equation():
             e[idx] = eps
             grad[idx] = (metric(c + e, u, u) - metric(c - e, u, u)) / (4 * eps)
         dG = (momentum(c + eps * u, u) - momentum(c - eps * u, u)) / (2 * eps)
-        dev = max(dev, _rel(geodesic_acceleration(c, u), np.linalg.pinv(dense_momentum_matrix(c)) @ (grad - dG)))
+        return (_rel(geodesic_acceleration(c, u), np.linalg.pinv(dense_momentum_matrix(c)) @ (grad - dG)),)
+
+    dev = _largest_deviation(deviations, 5)
     return Check(dev, "Thm g:geo against the Euler-Lagrange equation by finite differences (d = 2, 3)",
                  _verdict(dev, 1e-6))
 
 
 def check_totally_geodesic():
-    rng, polys = _polygons(6)
-    dev = 0.0
     t = np.linspace(0, 0.8, 5)
-    for c in polys:
+
+    def deviations(rng, c):
         u = 0.5 * pi_1(rng.normal(size=c.shape))
         coarse, fine = shoot(c, u, t), shoot(examples.subdivide(c, 3), examples.subdivide(u, 3), t)
-        dev = max(dev, np.abs(fine.c - examples.subdivide(coarse.c, 3)).max())
+        return (np.abs(fine.c - examples.subdivide(coarse.c, 3)).max(),)
+
+    dev = _largest_deviation(deviations, 6)
     return Check(dev, "geodesic of subdivided data minus subdivided geodesic (max vertex distance)",
                  _verdict(dev, 1e-8))
 
 
 def check_soliton():
-    rng, polys = _polygons(7, ((6, 2), (9, 2)))
-    dev = 0.0
-    for c in polys:
+    def deviations(rng, c):
         h = rng.normal(size=c.shape)
         k, kt = solitons.random_trig_field(rng, c.shape[1], 4)
         theta, alpha = solitons.point_masses(c, h)
         value = solitons.pair_momentum(c, h, kt)
-        dev = max(dev, abs(value - (alpha * k(theta)).sum()) / (np.abs(alpha).sum() * np.abs(k(theta)).max()))
+        return (abs(value - (alpha * k(theta)).sum()) / (np.abs(alpha).sum() * np.abs(k(theta)).max()),)
+
+    dev = _largest_deviation(deviations, 7, ((6, 2), (9, 2)))
     return Check(dev, "momentum paired with smooth test fields: quadrature vs point masses", _verdict(dev, 1e-11))
 
 

@@ -21,7 +21,7 @@ from matplotlib.figure import Figure
 
 from .examples import equilateral_polygon, peanut, subdivide
 from .geodesic import shoot
-from .lddmm import gaussian_kernel, lddmm_shoot, momentum_from_velocity
+from .lddmm import gaussian_kernel, lddmm_shoot, min_pairwise_distance, momentum_from_velocity
 from .metric import extended_cometric
 from .plotting import _limits, plot_polygon, update_polygon
 
@@ -173,8 +173,7 @@ class LDDMMExplorer(_Explorer):
         t = self.time.value
         for art, path in zip(self.art, (self.lddmm, self.h1)):
             update_polygon(art, _frame(path, t)[1])
-        q = _frame(self.lddmm, t)[1]
-        gap = np.sqrt(np.sum((q[:, None] - q[None]) ** 2, -1) + np.diag(np.full(len(q), np.inf))).min()
+        gap = min_pairwise_distance(_frame(self.lddmm, t)[1])
         self.status.value = f"σ = {self.sigma.value:.2f}, t = {t:.2f}: closest LDDMM landmarks {gap:.3g} apart"
         self._show()
 

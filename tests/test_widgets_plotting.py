@@ -77,3 +77,14 @@ def test_convergence_explorer_headless():
     err32 = float(ex.status.value.split("error ")[1])
     assert err32 < err8 / 2  # finer polygons are closer to the exact geodesic
     np.testing.assert_allclose(ex.exact_line.get_xydata()[:-1], ex.reference.c[-1])
+
+
+def test_plot_convergence():
+    from curvelib.examples import bean, bean_velocity
+    from curvelib.plotting import plot_convergence
+
+    study = cl.planar.convergence_study(bean, bean_velocity, [8, 16, 32], 0.3)
+    fig = plot_convergence({"a": study, "b": study}, "t")
+    assert len(fig.axes) == 2
+    np.testing.assert_allclose(fig.axes[0].lines[0].get_ydata(), study.error_T)
+    assert fig.axes[1].get_title() == "t: b"
