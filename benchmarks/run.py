@@ -14,7 +14,7 @@ import time
 import numpy as np
 
 import curvelib as cl
-from curvelib.geodesic import _AccelerationWorkspace
+from curvelib.geodesic import AccelerationKernel
 
 
 def median_time(fn, repeat=7, number=1):
@@ -62,7 +62,7 @@ def bench_acceleration(sizes):
     for n in sizes:
         c, u = smooth_curve(n)
         ccm, ucm = np.ascontiguousarray(c.T), np.ascontiguousarray(u.T)
-        kernel = _AccelerationWorkspace(2, n)  # as inside shoot: buffers reused across evaluations
+        kernel = AccelerationKernel(2, n)  # as inside shoot: buffers reused across evaluations
         np.testing.assert_allclose(kernel(ccm, ucm)[0].T, baseline_acceleration(c, u), rtol=1e-9, atol=1e-9)
         rep = 7 if n >= 10**6 else 21
         t_api = median_time(lambda: cl.geodesic_acceleration(c, u), repeat=rep)
@@ -112,7 +112,7 @@ def bench_shoot(n=10**5):
     res = cl.shoot(c, u, [0.0, 1.0], rtol=1e-8)
     wall = time.perf_counter() - t0
     ccm, ucm = np.ascontiguousarray(c.T), np.ascontiguousarray(u.T)
-    kernel = _AccelerationWorkspace(2, n)
+    kernel = AccelerationKernel(2, n)
     t_rhs = median_time(lambda: kernel(ccm, ucm), repeat=7)
     print(f"n = {n}, T = 1, rtol = 1e-8: {wall:.2f} s, status {res.status}, {res.nfev} rhs evaluations, "
           f"{1e3 * wall / res.nfev:.2f} ms per evaluation (acceleration alone {1e3 * t_rhs:.2f} ms)")

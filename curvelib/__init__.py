@@ -5,11 +5,18 @@ elastic metric on spaces of curves" (arXiv:1702.04344).  Closed polygons are arr
 shape ``(n, d)``; see :mod:`curvelib.operators` for the conventions.
 """
 
-from . import examples, planar, plotting, solitons, topology, unscaled, verification
+import importlib
+
+from . import examples, planar, solitons, topology, unscaled
 from .conservation import angular_momentum, energy, linear_momentum, scaling_momentum
 from .examples import self_intersection, self_intersection_8, subdivide
 from .geodesic import GeodesicResult, geodesic_acceleration, shoot
-from .hamiltonian import HamiltonianResult, hamiltonian, hamiltonian_gradient, shoot_hamiltonian
+from .hamiltonian import (
+    HamiltonianResult,
+    hamiltonian,
+    hamiltonian_gradient,
+    shoot_hamiltonian,
+)
 from .lddmm import (
     LDDMMResult,
     gaussian_kernel,
@@ -36,13 +43,34 @@ from .operators import (
 )
 from .planar import exact_planar_geodesic
 from .solitons import grid, pair_momentum, point_masses
-from .topology import close_far_pair, min_nonadjacent_distance, self_intersections, turning_number, winding_number
+from .topology import (
+    close_far_pair,
+    min_nonadjacent_distance,
+    self_intersections,
+    turning_number,
+    winding_number,
+)
 
 __version__ = "0.1.0"
 
+# Modules loaded on first use: the core needs numpy and scipy only.  ``plotting`` and ``widgets``
+# need matplotlib and ipywidgets (the ``plot`` extra); ``convergence`` and ``verification`` are
+# heavier studies and checks that a user of the core rarely needs.
+_LAZY_MODULES = ("convergence", "plotting", "verification", "widgets")
+
+
+def __getattr__(name):
+    if name in _LAZY_MODULES:
+        return importlib.import_module(f".{name}", __name__)
+    raise AttributeError(f"module 'curvelib' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY_MODULES))
+
 __all__ = [
     # modules
-    "examples", "planar", "plotting", "solitons", "topology", "unscaled", "verification",
+    "examples", "planar", "solitons", "topology", "unscaled",
     # Sections 2-3: operators, metric, cometric
     "curve_length", "d_s", "d_s_adjoint", "d_s_adjoint_inverse", "d_s_inverse", "divide_ds", "edge_lengths",
     "edge_vectors", "pi_0", "pi_1", "tail_sums", "times_ds", "metric", "momentum", "cometric",

@@ -9,10 +9,10 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["as_polygon", "as_vertex_field", "as_times", "as_positive_scalar", "check_edge_lengths"]
+__all__ = ["as_real_array", "check_finite", "check_sum_zero", "as_polygon", "as_vertex_field", "as_times", "as_positive_scalar", "check_edge_lengths"]
 
 
-def _as_real_array(value, name: str) -> np.ndarray:
+def as_real_array(value, name: str) -> np.ndarray:
     """Convert ``value`` to a float64 array, rejecting complex, object and bool dtypes."""
     try:
         arr = np.asarray(value)
@@ -27,7 +27,7 @@ def _as_real_array(value, name: str) -> np.ndarray:
     return np.asarray(arr, dtype=np.float64)
 
 
-def _check_finite(arr: np.ndarray, name: str) -> None:
+def check_finite(arr: np.ndarray, name: str) -> None:
     if not np.all(np.isfinite(arr)):
         bad = np.argwhere(~np.isfinite(arr))[0]
         raise ValueError(f"{name} must be finite; found {arr[tuple(bad)]} at index {tuple(bad.tolist())}")
@@ -40,7 +40,7 @@ def as_polygon(c, name: str = "c", check_edges: bool = True) -> np.ndarray:
     metric of Def. ``def:m:metric`` divides by the edge lengths; a polygon with a
     zero-length edge is not an immersion.
     """
-    arr = _as_real_array(c, name)
+    arr = as_real_array(c, name)
     if arr.ndim != 2:
         raise ValueError(f"{name} must have shape (n, d), got an array with shape {arr.shape}")
     n, d = arr.shape
@@ -48,7 +48,7 @@ def as_polygon(c, name: str = "c", check_edges: bool = True) -> np.ndarray:
         raise ValueError(f"{name} must have at least 3 vertices, got n = {n}")
     if d < 2:
         raise ValueError(f"{name} must have dimension d >= 2, got d = {d}")
-    _check_finite(arr, name)
+    check_finite(arr, name)
     if check_edges:
         edges = np.roll(arr, -1, axis=0) - arr
         check_edge_lengths(np.sqrt(np.einsum("ij,ij->i", edges, edges)), float(np.max(np.abs(arr))), name)
@@ -66,21 +66,21 @@ def check_edge_lengths(lengths: np.ndarray, scale: float, name: str = "c") -> No
 
 def as_vertex_field(h, shape: tuple, name: str = "h") -> np.ndarray:
     """Validate a vertex array (velocity or covector) of the given ``(n, d)`` shape."""
-    arr = _as_real_array(h, name)
+    arr = as_real_array(h, name)
     if arr.shape != tuple(shape):
         raise ValueError(f"{name} must have the shape {tuple(shape)} of the polygon, got {arr.shape}")
-    _check_finite(arr, name)
+    check_finite(arr, name)
     return arr
 
 
 def as_times(t, name: str = "t") -> np.ndarray:
     """Validate evaluation times: a finite, strictly increasing 1-d array with at least one entry."""
-    arr = _as_real_array(t, name)
+    arr = as_real_array(t, name)
     if arr.ndim == 0:
         arr = arr[None]
     if arr.ndim != 1 or arr.size == 0:
         raise ValueError(f"{name} must be a non-empty 1-d array of times, got shape {arr.shape}")
-    _check_finite(arr, name)
+    check_finite(arr, name)
     if arr.size > 1 and not np.all(np.diff(arr) > 0):
         i = int(np.flatnonzero(np.diff(arr) <= 0)[0])
         raise ValueError(f"{name} must be strictly increasing; {name}[{i + 1}] = {arr[i + 1]} <= {name}[{i}] = {arr[i]}")
@@ -98,3 +98,16 @@ def as_positive_scalar(x, name: str) -> float:
     if not np.isfinite(val) or val <= 0:
         raise ValueError(f"{name} must be finite and > 0, got {x!r}")
     return val
+
+
+# Relative tolerance for the membership tests of the operators' domains.
+_DOMAIN_RTOL = 1e-8
+
+
+def check_sum_zero(x: np.ndarray, weights, name: str, space: str) -> None:
+    """Raise a ``ValueError`` unless ``sum_i x^i`` (or ``sum_i weights^i x^i``) vanishes: the domain of an inverse."""
+    s = x.sum(axis=0) if weights is None else weights @ x
+    scale = np.abs(x).sum(axis=0) if weights is None else np.abs(weights) @ np.abs(x)
+    if np.any(np.abs(s) > _DOMAIN_RTOL * np.maximum(scale, 1e-300)):
+        what = f"sum_i {name}^i" if weights is None else f"sum_i {name}^i ell^i"
+        raise ValueError(f"{name} must lie in {space} ({what} = 0); got {what} = {s}")

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import _as_real_array
+from ._validation import as_real_array
 
 __all__ = ["self_intersection", "self_intersection_8", "subdivide", "peanut", "equilateral_polygon", "bean",
            "bean_velocity", "piecewise_linear_curve"]
@@ -38,7 +38,7 @@ def self_intersection(t):
     -------
     c, c_t : ndarray, shape (4, 2), or (T, 4, 2) for an array of times
     """
-    t = _as_real_array(t, "t")
+    t = as_real_array(t, "t")
     s, co = np.sin(t), np.cos(t)
     z = np.zeros_like(t)
     c = np.stack([np.stack([s, z], -1), np.stack([z, co], -1), np.stack([-s, z], -1), np.stack([z, -co], -1)], -2)
@@ -84,7 +84,7 @@ def subdivide(c, k: int):
         raise TypeError(f"k must be an integer, got {k!r}")
     if k < 1:
         raise ValueError(f"k must be >= 1, got {k}")
-    c = _as_real_array(c, "c")
+    c = as_real_array(c, "c")
     if c.ndim < 2:
         raise ValueError(f"c must have shape (..., n, d), got {c.shape}")
     nxt = np.roll(c, -1, axis=-2)
@@ -102,7 +102,7 @@ def peanut(theta, pinch=0.85):
 
     Returns an array of shape ``(len(theta), 2)``.
     """
-    theta = _as_real_array(theta, "theta")
+    theta = as_real_array(theta, "theta")
     s = np.sin(theta)
     return np.stack([2 * np.cos(theta), s * (1 - pinch * s**2)], axis=-1)
 
@@ -123,7 +123,7 @@ def equilateral_polygon(points, n: int, edge_length=None, start: int = 0):
     """
     from scipy.optimize import brentq
 
-    P = np.roll(_as_real_array(points, "points"), -start, axis=0)
+    P = np.roll(as_real_array(points, "points"), -start, axis=0)
     N = len(P)
     if n < 3 or N < 4 * n:
         raise ValueError(f"need n >= 3 and at least 4 n curve points, got n = {n}, {N} points")
@@ -162,13 +162,13 @@ def bean(theta):
     With :func:`bean_velocity` it is the first initial condition of the convergence study
     (the remark after Fig. ``fig:selfintersection``).  Shape ``(len(theta), 2)``.
     """
-    theta = _as_real_array(theta, "theta")
+    theta = as_real_array(theta, "theta")
     return np.stack([np.cos(theta) + 0.35 * np.cos(2 * theta), np.sin(theta) + 0.25 * np.sin(2 * theta)], -1)
 
 
 def bean_velocity(theta):
     r"""A smooth velocity :math:`(0.5\sin 3\theta + 0.3\cos\theta,\ -0.6\cos 2\theta + 0.2\sin\theta)` that changes the bean a lot by t = 1."""
-    theta = _as_real_array(theta, "theta")
+    theta = as_real_array(theta, "theta")
     return np.stack([0.5 * np.sin(3 * theta) + 0.3 * np.cos(theta), -0.6 * np.cos(2 * theta) + 0.2 * np.sin(theta)], -1)
 
 
@@ -180,7 +180,7 @@ def piecewise_linear_curve(m: int, corner_index, corners):
     indices that no coarse grid contains, it is Lipschitz but not :math:`W^{2,\infty}` for
     every coarse discretization.
     """
-    corners = _as_real_array(corners, "corners")
+    corners = as_real_array(corners, "corners")
     idx = np.asarray(corner_index, dtype=int)
     if idx.ndim != 1 or len(idx) != len(corners) or np.any(np.diff(idx) <= 0) or idx[0] < 0 or idx[-1] >= m:
         raise ValueError("corner_index must be strictly increasing indices in [0, m), one per corner")

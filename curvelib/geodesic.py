@@ -21,23 +21,36 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import _kernels as kern
 from ._integrate import check_tolerances, integrate
 from ._validation import as_polygon, as_times, as_vertex_field, check_edge_lengths
 from .conservation import energy
-from .operators import _column_mean, _edge_diff_cm, _edges, _lengths, _lengths_cm
 
-__all__ = ["geodesic_acceleration", "shoot", "GeodesicResult"]
+__all__ = ["geodesic_acceleration", "shoot", "GeodesicResult", "AccelerationKernel"]
 
 _MEAN_RTOL = 1e-10
 
 
-class _AccelerationWorkspace:
-    """Right-hand side of Thm ``thm:g:geo`` on coordinate-major ``(d, n)`` arrays, with reused buffers.
+class AccelerationKernel:
+    """The right-hand side of Theorem 4.8 without allocations: the evaluator inside :func:`shoot`.
 
-    Every temporary lives in a buffer allocated once (per :func:`shoot` call), so the
-    solver's many evaluations do not pay for fresh memory (page faults dominate otherwise
-    at large n).  Calling the workspace returns ``(acceleration, ell)``, views of its
-    buffers, valid until the next call: shape ``(d, n)`` and ``(n,)``.
+    For users who integrate the geodesic equation themselves, and for the benchmarks.
+    ``AccelerationKernel(d, n)`` allocates every temporary once, so that a solver's many
+    evaluations do not pay for fresh memory (page faults dominate otherwise at large n).
+    ``kernel(c, u)`` takes *coordinate-major*, mean-zero, validated arrays ``c, u`` of shape
+    ``(d, n)`` (the transposes of the usual ``(n, d)`` arrays; no checks are made) and returns
+    ``(acceleration, ell)``: views of its buffers of shape ``(d, n)`` and ``(n,)``, valid until
+    the next call.  :func:`geodesic_acceleration` is the validated public form.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from curvelib.geodesic import AccelerationKernel, geodesic_acceleration
+    >>> c = np.array([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]])
+    >>> u = np.array([[0.0, 1.0], [-1.0, 0.0], [0.0, -1.0], [1.0, 0.0]])   # a rotation
+    >>> acc, ell = AccelerationKernel(2, 4)(c.T.copy(), u.T.copy())
+    >>> bool(np.allclose(acc.T, geodesic_acceleration(c, u)))
+    True
     """
 
     def __init__(self, d: int, n: int):
@@ -48,8 +61,8 @@ class _AccelerationWorkspace:
         d = c.shape[0]
         e, du, ell, ed, dd, m, tmp, inv, acc = (self.e, self.du, self.ell, self.ed, self.dd, self.m, self.tmp,
                                                  self.inv, self.acc)
-        _edge_diff_cm(c, e)
-        _edge_diff_cm(u, du)
+        kern.edge_diff_cm(c, e)
+        kern.edge_diff_cm(u, du)
         # Per-edge scalars |e|^2, <e, du>, |du|^2, accumulated coordinate by coordinate (d is small).
         np.multiply(e[0], e[0], out=ell)
         np.multiply(e[0], du[0], out=ed)
@@ -92,11 +105,11 @@ class _AccelerationWorkspace:
 
 def _acceleration_cm(c: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """One evaluation of Thm ``thm:g:geo`` on ``(d, n)`` arrays with a fresh workspace."""
-    return _AccelerationWorkspace(*c.shape)(c, u)
+    return AccelerationKernel(*c.shape)(c, u)
 
 
 def _check_mean_zero(x: np.ndarray, name: str, scale: float) -> None:
-    mean = _column_mean(x)
+    mean = kern.column_mean(x)
     if np.any(np.abs(mean) > _MEAN_RTOL * max(scale, 1e-300)):
         raise ValueError(
             f"{name} must have zero mean (the geodesic equation of Thm g:geo lives on P^1_0); "
@@ -221,16 +234,16 @@ def shoot(c0, u0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = 
     n, d = c0.shape
     centroid, drift = c0.mean(axis=0), u0.mean(axis=0)
     c0, u0 = c0 - centroid, u0 - drift
-    scale = float(_lengths(_edges(c0)).sum())
+    scale = float(kern.lengths(kern.edges(c0)).sum())
     nd = n * d
-    workspace = _AccelerationWorkspace(d, n)
+    workspace = AccelerationKernel(d, n)
 
     def rhs(_t, y):
         acc, _ = workspace(y[:nd].reshape(d, n), y[nd:].reshape(d, n))
         return np.concatenate((y[nd:], acc.ravel()))
 
     def edge_lengths(y):
-        return _lengths_cm(_edge_diff_cm(y[:nd].reshape(d, n), np.empty((d, n))))
+        return kern.lengths_cm(kern.edge_diff_cm(y[:nd].reshape(d, n), np.empty((d, n))))
 
     # The state is coordinate-major, (c^T, u^T) flattened, so that the kernel streams rows.
     y0 = np.concatenate((c0.T.ravel(), u0.T.ravel()))

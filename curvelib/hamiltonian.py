@@ -27,16 +27,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import _kernels as kern
 from ._integrate import check_tolerances, integrate
 from ._validation import as_polygon, as_times, as_vertex_field
-from .metric import _velocity
-from .operators import _column_mean, _d_s_adjoint, _edges, _lengths
 
 __all__ = ["hamiltonian", "hamiltonian_gradient", "shoot_hamiltonian", "HamiltonianResult"]
 
 
 def _prefix_sums(alpha: np.ndarray) -> np.ndarray:
-    return np.cumsum(alpha - _column_mean(alpha), axis=0)
+    return np.cumsum(alpha - kern.column_mean(alpha), axis=0)
 
 
 def _hamiltonian(ell: np.ndarray, alpha: np.ndarray) -> float:
@@ -47,15 +46,15 @@ def _hamiltonian(ell: np.ndarray, alpha: np.ndarray) -> float:
 
 
 def _grad_c(c: np.ndarray, alpha: np.ndarray) -> np.ndarray:
-    e = _edges(c)
-    ell = _lengths(e)
+    e = kern.edges(c)
+    ell = kern.lengths(e)
     A = _prefix_sums(alpha)
     s1 = ell @ A
     s2 = np.einsum("i,ij,ij->", ell, A, A)
     dH_dell = 0.5 * (s2 + ell.sum() * np.einsum("ij,ij->i", A, A)) - A @ s1
     # d ell^m / d c^{m+1} = e^m / ell^m and d ell^m / d c^m = -e^m / ell^m; with
     # D_s^* beta = roll(beta/ell, 1) - beta/ell this is D_s^*(dH/dell * e).
-    return _d_s_adjoint(ell, dH_dell[:, None] * e)
+    return kern.d_s_adjoint(ell, dH_dell[:, None] * e)
 
 
 def hamiltonian(c, alpha) -> float:
@@ -74,7 +73,7 @@ def hamiltonian(c, alpha) -> float:
     """
     c = as_polygon(c)
     alpha = as_vertex_field(alpha, c.shape, "alpha")
-    return float(_hamiltonian(_lengths(_edges(c)), alpha))
+    return float(_hamiltonian(kern.lengths(kern.edges(c)), alpha))
 
 
 def hamiltonian_gradient(c, alpha) -> tuple[np.ndarray, np.ndarray]:
@@ -88,7 +87,7 @@ def hamiltonian_gradient(c, alpha) -> tuple[np.ndarray, np.ndarray]:
     """
     c = as_polygon(c)
     alpha = as_vertex_field(alpha, c.shape, "alpha")
-    return _grad_c(c, alpha), _velocity(_lengths(_edges(c)), alpha)
+    return _grad_c(c, alpha), kern.velocity(kern.lengths(kern.edges(c)), alpha)
 
 
 @dataclass
@@ -158,20 +157,20 @@ def shoot_hamiltonian(c0, alpha0, t, *, rtol: float = 1e-10, atol: float = 1e-12
 
     def rhs(_t, y):
         c, alpha = y[:nd].reshape(n, d), y[nd:].reshape(n, d)
-        dc = _velocity(_lengths(_edges(c)), alpha)
+        dc = kern.velocity(kern.lengths(kern.edges(c)), alpha)
         return np.concatenate((dc.ravel(), -_grad_c(c, alpha).ravel()))
 
     def edge_lengths(y):
-        return _lengths(_edges(y[:nd].reshape(n, d)))
+        return kern.lengths(kern.edges(y[:nd].reshape(n, d)))
 
     y0 = np.concatenate((c0.ravel(), alpha0.ravel()))
-    length0 = float(_lengths(_edges(c0)).sum())
+    length0 = float(kern.lengths(kern.edges(c0)).sum())
     atol_vec = np.concatenate((np.full(nd, atol * length0), np.full(nd, atol * max(np.abs(alpha0).max(), 1e-300))))
     check_tolerances(rtol, atol)
     run = integrate(rhs, t, y0, rtol=rtol, atol=atol_vec, method=method, edge_lengths=edge_lengths,
                     collapse_tol=collapse_tol, **solver_options)
     c = run.y[:, :nd].reshape(-1, n, d)
     alpha = run.y[:, nd:].reshape(-1, n, d)
-    H = np.array([_hamiltonian(_lengths(_edges(ci)), ai) for ci, ai in zip(c, alpha)])
+    H = np.array([_hamiltonian(kern.lengths(kern.edges(ci)), ai) for ci, ai in zip(c, alpha)])
     return HamiltonianResult(t=run.t, c=c, alpha=alpha, hamiltonian=H, status=run.status,
                              message=run.message, nfev=run.nfev, solver=run.solver)

@@ -18,17 +18,23 @@ import numpy as np
 from scipy.spatial.distance import pdist
 
 from ._integrate import check_tolerances, integrate
-from ._validation import _as_real_array, _check_finite, as_positive_scalar, as_times, as_vertex_field
+from ._validation import (
+    as_positive_scalar,
+    as_real_array,
+    as_times,
+    as_vertex_field,
+    check_finite,
+)
 
 __all__ = ["gaussian_kernel", "lddmm_hamiltonian", "lddmm_gradient", "momentum_from_velocity", "lddmm_shoot",
            "LDDMMResult", "min_pairwise_distance"]
 
 
 def _as_landmarks(q, name="q", distinct=False) -> np.ndarray:
-    arr = _as_real_array(q, name)
+    arr = as_real_array(q, name)
     if arr.ndim != 2 or arr.shape[0] < 1 or arr.shape[1] < 1:
         raise ValueError(f"{name} must have shape (n, d) with n, d >= 1, got {arr.shape}")
-    _check_finite(arr, name)
+    check_finite(arr, name)
     if distinct and len(arr) > 1:
         d2 = np.sum((arr[:, None] - arr[None]) ** 2, axis=-1) + np.diag(np.full(len(arr), np.inf))
         i, j = np.unravel_index(np.argmin(d2), d2.shape)
@@ -120,7 +126,7 @@ def momentum_from_velocity(q, v, sigma=1.0) -> np.ndarray:
 
 def min_pairwise_distance(q) -> np.ndarray | float:
     """Smallest distance between two landmarks; ``q`` of shape ``(n, d)`` or ``(T, n, d)``."""
-    q = _as_real_array(q, "q")
+    q = as_real_array(q, "q")
     if q.ndim == 2:
         return float(pdist(q).min())
     return np.array([pdist(x).min() for x in q])

@@ -13,17 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import as_polygon, as_vertex_field, check_edge_lengths
-from .operators import (
-    _check_sum_zero,
-    _d_s_adjoint,
-    _d_s_adjoint_inverse_over_ds,
-    _edge_diff_cm,
-    _edges,
-    _lengths,
-    _lengths_cm,
-    _tail_sums,
-)
+from . import _kernels as kern
+from ._validation import as_polygon, as_vertex_field, check_edge_lengths, check_sum_zero
 
 __all__ = ["metric", "momentum", "cometric", "extended_cometric", "velocity"]
 
@@ -50,8 +41,8 @@ def metric(c, h, k) -> float:
     float
     """
     c, h, k = _validated(c, ("h", h), ("k", k))
-    ell = _lengths(_edges(c))
-    return float(np.einsum("ij,ij,i->", _edges(h), _edges(k), 1.0 / ell) / ell.sum())
+    ell = kern.lengths(kern.edges(c))
+    return float(np.einsum("ij,ij,i->", kern.edges(h), kern.edges(k), 1.0 / ell) / ell.sum())
 
 
 def momentum(c, h) -> np.ndarray:
@@ -62,8 +53,8 @@ def momentum(c, h) -> np.ndarray:
     has zero sum, and ``(momentum(c, h) * k).sum() == metric(c, h, k)``.
     """
     c, h = _validated(c, ("h", h))
-    ell = _lengths(_edges(c))
-    return _d_s_adjoint(ell, _edges(h)) / ell.sum()
+    ell = kern.lengths(kern.edges(c))
+    return kern.d_s_adjoint(ell, kern.edges(h)) / ell.sum()
 
 
 def cometric(c, alpha, beta) -> float:
@@ -83,11 +74,11 @@ def cometric(c, alpha, beta) -> float:
         :func:`extended_cometric` or :func:`velocity`.
     """
     c, alpha, beta = _validated(c, ("alpha", alpha), ("beta", beta))
-    _check_sum_zero(alpha, None, "alpha", "T*PI^1_0")
-    _check_sum_zero(beta, None, "beta", "T*PI^1_0")
-    ell = _lengths(_edges(c))
-    a = _d_s_adjoint_inverse_over_ds(ell, alpha)
-    b = _d_s_adjoint_inverse_over_ds(ell, beta)
+    check_sum_zero(alpha, None, "alpha", "T*PI^1_0")
+    check_sum_zero(beta, None, "beta", "T*PI^1_0")
+    ell = kern.lengths(kern.edges(c))
+    a = kern.d_s_adjoint_inverse_over_ds(ell, alpha)
+    b = kern.d_s_adjoint_inverse_over_ds(ell, beta)
     return float(ell.sum() * np.einsum("i,ij,ij->", ell, a, b))
 
 
@@ -120,10 +111,10 @@ def extended_cometric(c) -> np.ndarray:
     """
     c = as_polygon(c)
     n = c.shape[0]
-    ell = _lengths(_edges(c))
+    ell = kern.lengths(kern.edges(c))
     idx = np.arange(1, n + 1)
-    lam = _tail_sums(ell)
-    kap = _tail_sums(idx * ell)
+    lam = kern.tail_sums(ell)
+    kap = kern.tail_sums(idx * ell)
     lam1, kap1 = lam[0], kap[0]
     lam_max = lam[np.maximum.outer(np.arange(n), np.arange(n))]
     K = lam1 * lam_max - np.outer(lam, lam)
@@ -131,31 +122,6 @@ def extended_cometric(c) -> np.ndarray:
     K -= (lam1 / n) * (kap[:, None] + kap[None, :])
     K += -(kap1**2) / n**2 + lam1 / n**2 * np.sum(idx**2 * ell)
     return K
-
-
-def _velocity_cm(ell: np.ndarray, A: np.ndarray) -> np.ndarray:
-    r"""Kernel of :func:`velocity` on a coordinate-major covector ``A`` (shape ``(d, n)``, overwritten).
-
-    ``L * D_s^{-1}((D_s^*)^{-1}(alpha - mean) / ds)``: rows are contiguous, so each cumulative
-    sum and product streams through memory (the ``(n, d)`` layout is several times slower).
-    """
-    n = ell.size
-    A -= (A.sum(axis=1) / n)[:, None]          # iota_1^*: remove the mean
-    np.cumsum(A, axis=1, out=A)                 # A^m = sum_{j <= m} alpha^j
-    length = ell.sum()
-    np.subtract(((A @ ell) / length)[:, None], A, out=A)   # (D_s^*)^{-1} alpha / ds
-    A *= ell
-    h = np.empty_like(A)
-    h[:, 0] = 0.0
-    np.cumsum(A[:, :-1], axis=1, out=h[:, 1:])  # D_s^{-1}: exclusive cumulative sum ...
-    h -= (h.sum(axis=1) / n)[:, None]           # ... made mean-zero
-    h *= length
-    return h
-
-
-def _velocity(ell: np.ndarray, alpha: np.ndarray) -> np.ndarray:
-    """:func:`velocity` for an ``(n, d)`` covector and precomputed edge lengths."""
-    return _velocity_cm(ell, np.array(alpha.T, order="C")).T
 
 
 def velocity(c, alpha) -> np.ndarray:
@@ -183,6 +149,6 @@ def velocity(c, alpha) -> np.ndarray:
     c = as_polygon(c, check_edges=False)        # the edges are checked below, on the kernel's lengths
     alpha = as_vertex_field(alpha, c.shape, "alpha")
     cT = np.ascontiguousarray(c.T)
-    ell = _lengths_cm(_edge_diff_cm(cT, np.empty_like(cT)))
+    ell = kern.lengths_cm(kern.edge_diff_cm(cT, np.empty_like(cT)))
     check_edge_lengths(ell, float(np.abs(cT).max()), "c")
-    return _velocity_cm(ell, np.array(alpha.T, order="C")).T
+    return kern.velocity_cm(ell, np.array(alpha.T, order="C")).T

@@ -19,7 +19,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import as_polygon, as_vertex_field
+from . import _kernels as kern
+from ._validation import as_polygon, as_vertex_field, check_sum_zero
 
 __all__ = [
     "edge_vectors",
@@ -36,98 +37,6 @@ __all__ = [
     "d_s_adjoint_inverse",
 ]
 
-# Relative tolerance for the membership tests of the operators' domains.
-_DOMAIN_RTOL = 1e-8
-
-
-# --------------------------------------------------------------------------- kernels
-def _edges(c: np.ndarray) -> np.ndarray:
-    """Edge vectors ``c[i+1] - c[i]`` (cyclic), shape ``(n, d)``."""
-    e = np.empty_like(c)
-    np.subtract(c[1:], c[:-1], out=e[:-1])
-    np.subtract(c[0], c[-1], out=e[-1])
-    return e
-
-
-def _edge_diff_cm(x: np.ndarray, out: np.ndarray) -> np.ndarray:
-    """Cyclic forward differences along the vertex axis of a coordinate-major ``(d, n)`` array."""
-    np.subtract(x[:, 1:], x[:, :-1], out=out[:, :-1])
-    np.subtract(x[:, 0], x[:, -1], out=out[:, -1])
-    return out
-
-
-def _lengths_cm(e: np.ndarray) -> np.ndarray:
-    """Edge lengths from coordinate-major edges ``(d, n)``, accumulated row by row (d is small)."""
-    ell = e[0] * e[0]
-    for k in range(1, len(e)):
-        ell += e[k] * e[k]
-    return np.sqrt(ell, out=ell)
-
-
-def _lengths(e: np.ndarray) -> np.ndarray:
-    return np.sqrt(np.einsum("ij,ij->i", e, e))
-
-
-def _tail_sums(x: np.ndarray) -> np.ndarray:
-    """``out[i] = x[i:].sum(axis=0)`` by one reversed cumulative sum."""
-    return np.cumsum(x[::-1], axis=0)[::-1]
-
-
-def _exclusive_cumsum(x: np.ndarray) -> np.ndarray:
-    """``out[i] = x[:i].sum(axis=0)``; ``out[0] = 0``."""
-    out = np.empty_like(x)
-    out[0] = 0.0
-    np.cumsum(x[:-1], axis=0, out=out[1:])
-    return out
-
-
-def _column_mean(x: np.ndarray) -> np.ndarray:
-    """Mean over the vertex axis of an ``(n, d)`` array.
-
-    A matrix-vector product: numpy's ``x.mean(axis=0)`` on a C-ordered array with small
-    ``d`` is several times slower (strided reduction) than this BLAS call.
-    """
-    return np.full(x.shape[0], 1.0 / x.shape[0]) @ x
-
-
-def _pi_0(ell: np.ndarray, k: np.ndarray) -> np.ndarray:
-    return k - (ell @ k) / ell.sum()
-
-
-def _d_s(ell: np.ndarray, h: np.ndarray) -> np.ndarray:
-    return _edges(h) / ell[:, None]
-
-
-def _d_s_inverse(ell: np.ndarray, k: np.ndarray) -> np.ndarray:
-    h = _exclusive_cumsum(k * ell[:, None])
-    h -= _column_mean(h)
-    return h
-
-
-def _d_s_adjoint(ell: np.ndarray, beta: np.ndarray) -> np.ndarray:
-    b = beta / ell[:, None]
-    return np.roll(b, 1, axis=0) - b
-
-
-def _d_s_adjoint_inverse_over_ds(ell: np.ndarray, alpha: np.ndarray) -> np.ndarray:
-    r"""``((D_s^*)^{-1} alpha / ds)^i = (1/L) sum_j alpha^j lambda^j - sum_{j<=i} alpha^j``.
-
-    Uses :math:`\sum_j \alpha^j\lambda^j = \sum_m \ell^m A^m` with the inclusive
-    cumulative sum :math:`A^m = \sum_{j\le m}\alpha^j`, so the result is
-    :math:`\bar A - A` with the :math:`\ell`-weighted mean :math:`\bar A`.
-    """
-    A = np.cumsum(alpha, axis=0)
-    return (ell @ A) / ell.sum() - A
-
-
-def _check_sum_zero(x: np.ndarray, weights, name: str, space: str) -> None:
-    s = x.sum(axis=0) if weights is None else weights @ x
-    scale = np.abs(x).sum(axis=0) if weights is None else np.abs(weights) @ np.abs(x)
-    if np.any(np.abs(s) > _DOMAIN_RTOL * np.maximum(scale, 1e-300)):
-        what = f"sum_i {name}^i" if weights is None else f"sum_i {name}^i ell^i"
-        raise ValueError(f"{name} must lie in {space} ({what} = 0); got {what} = {s}")
-
-
 # --------------------------------------------------------------------------- public API
 def edge_vectors(c) -> np.ndarray:
     """Edge vectors :math:`c^{i+1} - c^i` of a closed polygon (Def. ``def:p:piecewise``).
@@ -141,12 +50,12 @@ def edge_vectors(c) -> np.ndarray:
     ndarray, shape (n, d)
         Row ``i`` is ``c[(i + 1) % n] - c[i]``.
     """
-    return _edges(as_polygon(c, check_edges=False))
+    return kern.edges(as_polygon(c, check_edges=False))
 
 
 def edge_lengths(c) -> np.ndarray:
     r"""Edge lengths :math:`\ell^i = |c^{i+1} - c^i|` (Def. ``def:p:piecewise``), shape ``(n,)``."""
-    return _lengths(_edges(as_polygon(c, check_edges=False)))
+    return kern.lengths(kern.edges(as_polygon(c, check_edges=False)))
 
 
 def curve_length(c) -> float:
@@ -160,7 +69,7 @@ def tail_sums(c) -> np.ndarray:
     Returns an array of shape ``(n,)`` with ``lam[i] = ell[i:].sum()`` (0-based), so
     ``lam[0]`` is the length of the curve.
     """
-    return _tail_sums(edge_lengths(c))
+    return kern.tail_sums(edge_lengths(c))
 
 
 def pi_1(h) -> np.ndarray:
@@ -183,7 +92,7 @@ def pi_0(c, k) -> np.ndarray:
     """
     c = as_polygon(c)
     k = as_vertex_field(k, c.shape, "k")
-    return _pi_0(_lengths(_edges(c)), k)
+    return kern.pi_0(kern.lengths(kern.edges(c)), k)
 
 
 def d_s(c, h) -> np.ndarray:
@@ -193,7 +102,7 @@ def d_s(c, h) -> np.ndarray:
     """
     c = as_polygon(c)
     h = as_vertex_field(h, c.shape, "h")
-    return _d_s(_lengths(_edges(c)), h)
+    return kern.d_s(kern.lengths(kern.edges(c)), h)
 
 
 def d_s_inverse(c, k) -> np.ndarray:
@@ -206,23 +115,23 @@ def d_s_inverse(c, k) -> np.ndarray:
     """
     c = as_polygon(c)
     k = as_vertex_field(k, c.shape, "k")
-    ell = _lengths(_edges(c))
-    _check_sum_zero(k, ell, "k", "P^0_0")
-    return _d_s_inverse(ell, k)
+    ell = kern.lengths(kern.edges(c))
+    check_sum_zero(k, ell, "k", "P^0_0")
+    return kern.d_s_inverse(ell, k)
 
 
 def times_ds(c, k) -> np.ndarray:
     r""":math:`(k\,ds)^i = k^i \ell^i`: an edge field as a covector on :math:`\mathcal P^0` (Lemma ``lem:p:Ds2``)."""
     c = as_polygon(c)
     k = as_vertex_field(k, c.shape, "k")
-    return k * _lengths(_edges(c))[:, None]
+    return k * kern.lengths(kern.edges(c))[:, None]
 
 
 def divide_ds(c, beta) -> np.ndarray:
     r""":math:`(\beta/ds)^i = \beta^i/\ell^i`: the density of an edge covector (Lemma ``lem:p:Ds2``)."""
     c = as_polygon(c)
     beta = as_vertex_field(beta, c.shape, "beta")
-    return beta / _lengths(_edges(c))[:, None]
+    return beta / kern.lengths(kern.edges(c))[:, None]
 
 
 def d_s_adjoint(c, beta) -> np.ndarray:
@@ -233,7 +142,7 @@ def d_s_adjoint(c, beta) -> np.ndarray:
     """
     c = as_polygon(c)
     beta = as_vertex_field(beta, c.shape, "beta")
-    return _d_s_adjoint(_lengths(_edges(c)), beta)
+    return kern.d_s_adjoint(kern.lengths(kern.edges(c)), beta)
 
 
 def d_s_adjoint_inverse(c, alpha) -> np.ndarray:
@@ -246,6 +155,6 @@ def d_s_adjoint_inverse(c, alpha) -> np.ndarray:
     """
     c = as_polygon(c)
     alpha = as_vertex_field(alpha, c.shape, "alpha")
-    _check_sum_zero(alpha, None, "alpha", "(P^1_0)^*")
-    ell = _lengths(_edges(c))
-    return _d_s_adjoint_inverse_over_ds(ell, alpha) * ell[:, None]
+    check_sum_zero(alpha, None, "alpha", "(P^1_0)^*")
+    ell = kern.lengths(kern.edges(c))
+    return kern.d_s_adjoint_inverse_over_ds(ell, alpha) * ell[:, None]

@@ -20,23 +20,25 @@ The curve is :math:`c(t) = \Phi(x(t)) = \frac12\int_0^\theta w(t)^2\,d\theta` mi
 For a polygon ``w`` is constant on each edge and so is the whole formula: the geodesic of
 Thm ``thm:g:geo`` in closed form, O(n) per time (2x2 and 4x4 matrix exponentials).  For a
 smooth curve, evaluated on a fine grid with spectral differentiation and integration, it
-is the exact continuous geodesic, used as reference for the convergence study.
+is the exact continuous geodesic, the reference of :mod:`curvelib.convergence`.
 """
 
 from __future__ import annotations
 
-import time as _time
 from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.linalg import expm
 
-from ._validation import _as_real_array, as_polygon, as_positive_scalar, as_times, as_vertex_field
-from .geodesic import shoot
+from . import _kernels as kern
+from ._validation import (
+    as_polygon,
+    as_times,
+    as_vertex_field,
+)
 
 __all__ = ["lift", "lift_velocity", "basic_mapping", "exact_planar_geodesic", "PlanarGeodesic",
-           "exact_smooth_geodesic", "SmoothGeodesic", "w1inf_error", "convergence_study", "ConvergenceStudy",
-           "polygon_convergence_study", "observed_rate"]
+           "exact_smooth_geodesic", "SmoothGeodesic"]
 
 
 def _planar(c, name):
@@ -239,27 +241,6 @@ def _first_collapse(w_at, t, w, tol):
 
 
 # ------------------------------------------------------------------ smooth curves
-def _spectral_derivative(values):
-    m = values.shape[0]
-    k = np.fft.fftfreq(m, d=1.0 / m)
-    ik = 1j * k
-    if m % 2 == 0:
-        ik[m // 2] = 0.0  # the Nyquist mode has no derivative on the grid
-    return np.real(np.fft.ifft(ik[:, None] * np.fft.fft(values, axis=0), axis=0))
-
-
-def _spectral_antiderivative(values):
-    """Mean-zero periodic antiderivative along axis -2 of (..., m, 2) values with zero mean."""
-    m = values.shape[-2]
-    k = np.fft.fftfreq(m, d=1.0 / m)
-    F = np.fft.fft(values, axis=-2)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        G = np.where(k[:, None] != 0, F / (1j * k[:, None]), 0.0)
-    if m % 2 == 0:
-        G[..., m // 2, :] = 0.0
-    return np.real(np.fft.ifft(G, axis=-2))
-
-
 @dataclass
 class SmoothGeodesic:
     """The exact geodesic of a smooth planar curve on a fine grid (from :func:`exact_smooth_geodesic`).
@@ -309,8 +290,8 @@ def exact_smooth_geodesic(curve, velocity, t, m: int = 2**14) -> SmoothGeodesic:
     h = np.asarray(velocity(theta), dtype=float)
     if c.shape != (m, 2) or h.shape != (m, 2):
         raise ValueError(f"curve and velocity must return shape (m, 2), got {c.shape} and {h.shape}")
-    ct = _spectral_derivative(c)
-    ht = _spectral_derivative(h)
+    ct = kern.spectral_derivative(c)
+    ht = kern.spectral_derivative(h)
     z = ct[:, 0] + 1j * ct[:, 1]
     if np.abs(z).min() <= 1e-12 * np.abs(z).max():
         raise ValueError("curve is not an immersion: c_theta vanishes on the grid")
@@ -321,168 +302,5 @@ def exact_smooth_geodesic(curve, velocity, t, m: int = 2**14) -> SmoothGeodesic:
     w = x[..., 0] + 1j * x[..., 1]
     half_w2 = 0.5 * w**2
     c_theta = np.stack([half_w2.real, half_w2.imag], -1)
-    curve_t = _spectral_antiderivative(c_theta)
+    curve_t = kern.spectral_antiderivative(c_theta)
     return SmoothGeodesic(theta=theta, t=t, c=curve_t, c_theta=c_theta, min_speed=np.abs(half_w2).min(axis=1))
-
-
-def w1inf_error(theta, c, c_theta, polygon) -> float:
-    r""":math:`\|c - c^{(n)}\|_{L^\infty} + \|c_\theta - c^{(n)}_\theta\|_{L^\infty}` on the grid ``theta``.
-
-    Parameters
-    ----------
-    theta : ndarray, shape (m,)
-        Fine grid :math:`2\pi j/m` (``m`` a multiple of ``n`` puts every vertex on it).
-    c, c_theta : ndarray, shape (m, 2)
-        A smooth curve and its derivative on the grid.
-    polygon : array_like, shape (n, 2)
-        Vertices of the piecewise linear curve at :math:`\theta^i = 2\pi i/n`.  Its
-        derivative is the constant :math:`(c^{i+1}-c^i)/\Delta\theta` on each edge, taken
-        exactly; its values are interpolated linearly.
-
-    Returns
-    -------
-    float
-        The sup norms use the Euclidean norm of :math:`\mathbb R^2` at each point.
-    """
-    p = _as_real_array(polygon, "polygon")
-    n = len(p)
-    dtheta = 2 * np.pi / n
-    edge = np.minimum((theta // dtheta).astype(int), n - 1)
-    s = (theta - edge * dtheta) / dtheta
-    e = np.roll(p, -1, axis=0) - p
-    values = p[edge] + s[:, None] * e[edge]
-    slopes = e[edge] / dtheta
-    return float(np.linalg.norm(c - values, axis=1).max() + np.linalg.norm(c_theta - slopes, axis=1).max())
-
-
-@dataclass
-class ConvergenceStudy:
-    """Errors of piecewise linear geodesics against the exact geodesic (from :func:`convergence_study`).
-
-    Attributes
-    ----------
-    ns : ndarray, shape (K,)
-    error_T : ndarray, shape (K,)
-        :math:`W^{1,\\infty}` error at the final time ``T``.
-    error_sup : ndarray, shape (K,)
-        Largest :math:`W^{1,\\infty}` error over the sampled times in :math:`[0, T]`.
-    vertex_error : ndarray, shape (K,)
-        Largest distance of a vertex of :math:`c^{(n)}(T)` from :math:`c(T, \\theta^i)`.
-    initial_error : ndarray, shape (K,)
-        :math:`W^{1,\\infty}` error of the initial interpolant.
-    runtime : ndarray, shape (K,)
-        Seconds spent by :func:`curvelib.shoot` for each ``n``.
-    rates : dict
-        Observed orders :math:`p` (error :math:`\\sim n^{-p}`), least-squares fits of log error
-        against log n, for each error above.
-    """
-
-    ns: np.ndarray
-    error_T: np.ndarray
-    error_sup: np.ndarray
-    vertex_error: np.ndarray
-    initial_error: np.ndarray
-    runtime: np.ndarray
-    rates: dict
-    reference: SmoothGeodesic = field(repr=False, default=None)
-
-
-def observed_rate(ns, errors) -> float:
-    """Order ``p`` of a least-squares fit ``log error = log C - p log n``."""
-    return float(-np.polyfit(np.log(np.asarray(ns, float)), np.log(np.asarray(errors, float)), 1)[0])
-
-
-def _study(ns, times, theta, ref_c, ref_ct, c_init, u_init, rtol, atol, reference):
-    """Shoot the subsampled initial data for each n and compare with the reference on the fine grid."""
-    m = len(theta)
-    rows = []
-    for n in ns:
-        idx = np.arange(n) * (m // n)
-        start = _time.perf_counter()
-        geo = shoot(c_init[idx], u_init[idx], times, rtol=rtol, atol=atol)
-        runtime = _time.perf_counter() - start
-        if not geo.success:
-            raise RuntimeError(f"n = {n}: {geo.message}")
-        errs = [w1inf_error(theta, ref_c[k], ref_ct[k], geo.c[k]) for k in range(len(times))]
-        vertex = np.linalg.norm(geo.c[-1] - ref_c[-1][idx], axis=1).max()
-        rows.append((errs[-1], max(errs), vertex, errs[0], runtime))
-    error_T, error_sup, vertex_error, initial_error, runtime = map(np.array, zip(*rows))
-    rates = {name: observed_rate(ns, err) for name, err in
-             [("error_T", error_T), ("error_sup", error_sup), ("vertex_error", vertex_error),
-              ("initial_error", initial_error)] if np.all(err > 0)}
-    return ConvergenceStudy(ns=ns, error_T=error_T, error_sup=error_sup, vertex_error=vertex_error,
-                            initial_error=initial_error, runtime=runtime, rates=rates, reference=reference)
-
-
-def _check_grid(ns, m):
-    ns = np.asarray(ns, dtype=int)
-    if ns.ndim != 1 or ns.size == 0 or np.any(ns < 3):
-        raise ValueError(f"ns must be a non-empty list of integers >= 3, got {ns}")
-    if np.any(m % ns):
-        raise ValueError(f"the fine grid m = {m} must be a multiple of every n in ns = {ns.tolist()}")
-    return ns
-
-
-def convergence_study(curve, velocity, ns, T, *, n_times=5, m=None, rtol=1e-11, atol=1e-13) -> ConvergenceStudy:
-    r"""Measure how geodesics of piecewise linear interpolants converge to the exact geodesic (d = 2).
-
-    For each ``n``, the initial curve and velocity are interpolated at :math:`\theta^i = 2\pi i/n`
-    (the data :math:`(c^{(n)}, h^{(n)})` of the remark after Fig. ``fig:selfintersection``),
-    shot with :func:`curvelib.shoot`, and compared in :math:`W^{1,\infty}` with the exact
-    geodesic of :func:`exact_smooth_geodesic` at ``n_times`` times in :math:`[0, T]`.
-
-    Parameters
-    ----------
-    curve, velocity : callable
-        Smooth :math:`2\pi`-periodic maps from angles ``(k,)`` to ``(k, 2)``.
-    ns : sequence of int
-        Numbers of vertices; the fine grid ``m`` (default ``4 * max(ns)``) must be a multiple of each.
-    T : float
-        Final time.
-
-    Returns
-    -------
-    ConvergenceStudy
-    """
-    ns = np.asarray(ns, dtype=int)
-    m = int(m or 4 * ns.max())
-    ns = _check_grid(ns, m)
-    times = np.linspace(0.0, as_positive_scalar(T, "T"), n_times)
-    ref = exact_smooth_geodesic(curve, velocity, times, m)
-    c_init = np.asarray(curve(ref.theta), dtype=float)
-    u_init = np.asarray(velocity(ref.theta), dtype=float)
-    return _study(ns, times, ref.theta, ref.c, ref.c_theta, c_init, u_init, rtol, atol, ref)
-
-
-def polygon_convergence_study(c_fine, u_fine, ns, T, *, reference="exact", n_times=5, rtol=1e-11,
-                              atol=1e-13) -> ConvergenceStudy:
-    r"""Convergence of subsampled polygons to the geodesic of a fine polygon.
-
-    The initial data are a polygon ``c_fine`` and velocity ``u_fine`` on a fine grid of
-    ``m`` points (a Lipschitz curve, or a smooth one sampled finely); the discretization
-    with ``n`` vertices takes every ``m/n``-th vertex.  The reference geodesic is
-
-    - ``"exact"`` (d = 2): :func:`exact_planar_geodesic` of the fine polygon, which *is* the
-      exact geodesic of the Lipschitz data (Thm ``thm:s:totally``);
-    - ``"shoot"`` (any d): :func:`curvelib.shoot` of the fine polygon: a self-convergence
-      study against a much finer discretization, to be reported as such.
-
-    Errors are exact for piecewise linear functions: both curves are linear between fine
-    grid points.
-    """
-    c_fine = as_polygon(c_fine, "c_fine")
-    u_fine = as_vertex_field(u_fine, c_fine.shape, "u_fine")
-    m = len(c_fine)
-    ns = _check_grid(ns, m)
-    times = np.linspace(0.0, as_positive_scalar(T, "T"), n_times)
-    if reference == "exact":
-        ref = exact_planar_geodesic(c_fine, u_fine, times)
-    elif reference == "shoot":
-        ref = shoot(c_fine, u_fine, times, rtol=rtol, atol=atol)
-    else:
-        raise ValueError(f"reference must be 'exact' or 'shoot', got {reference!r}")
-    if not ref.success:
-        raise RuntimeError(f"reference geodesic: {ref.message}")
-    theta = 2 * np.pi * np.arange(m) / m
-    ref_ct = (np.roll(ref.c, -1, axis=1) - ref.c) / (2 * np.pi / m)
-    return _study(ns, times, theta, ref.c, ref_ct, c_fine, u_fine, rtol, atol, ref)

@@ -18,7 +18,7 @@ import numpy as np
 from matplotlib import animation
 from matplotlib.figure import Figure
 
-__all__ = ["plot_polygon", "update_polygon", "plot_snapshots", "plot_momenta", "animate", "path_arrays",
+__all__ = ["axis_limits", "plot_polygon", "update_polygon", "plot_snapshots", "plot_momenta", "animate", "path_arrays",
            "plot_convergence"]
 
 
@@ -107,7 +107,8 @@ def update_polygon(art, c):
     return art
 
 
-def _limits(c, pad=0.12):
+def axis_limits(c, pad=0.12):
+    """Square axis limits ``(xlim, ylim)`` around the first two coordinates of ``c`` (any shape ``(..., d)``), padded by ``pad``."""
     lo, hi = c[..., :2].reshape(-1, 2).min(0), c[..., :2].reshape(-1, 2).max(0)
     centre, half = 0.5 * (lo + hi), 0.5 * (hi - lo).max() * (1 + pad) + 1e-12
     return (centre[0] - half, centre[0] + half), (centre[1] - half, centre[1] + half)
@@ -137,7 +138,7 @@ def plot_snapshots(path, times=None, *, count=8, ncols=None, panel_size=1.9, col
     nrows = -(-len(idx) // ncols)
     fig = Figure(figsize=(panel_size * ncols, panel_size * nrows + 0.3), layout="constrained")
     axes = fig.subplots(nrows, ncols, squeeze=False)
-    xlim, ylim = _limits(c)
+    xlim, ylim = axis_limits(c)
     for ax in axes.flat[len(idx):]:
         ax.set_visible(False)
     for ax, i in zip(axes.flat, idx):
@@ -199,7 +200,7 @@ def animate(paths, *, titles=None, frames=None, interval=60, panel_size=3.2, col
     axes = fig.subplots(1, len(arrays), squeeze=False)[0]
     arts, stamp = [], []
     for ax, (t, c), title, color in zip(axes, arrays, titles, colors):
-        xlim, ylim = _limits(c)
+        xlim, ylim = axis_limits(c)
         art = plot_polygon(c[0], ax, color=color)
         ax.set(xlim=xlim, ylim=ylim, xticks=[], yticks=[])
         if title:
@@ -224,7 +225,7 @@ def animate(paths, *, titles=None, frames=None, interval=60, panel_size=3.2, col
 
 
 def plot_convergence(studies, title=""):
-    """Log-log errors of convergence studies (:class:`curvelib.planar.ConvergenceStudy`), one panel each.
+    """Log-log errors of convergence studies (:class:`curvelib.convergence.ConvergenceStudy`), one panel each.
 
     Parameters
     ----------

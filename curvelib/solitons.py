@@ -12,9 +12,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import _kernels as kern
 from ._validation import as_polygon, as_vertex_field
 from .metric import momentum
-from .operators import _edges, _lengths
 
 __all__ = ["grid", "point_masses", "pair_momentum", "random_trig_field"]
 
@@ -44,14 +44,22 @@ def pair_momentum(c, h, k_theta, order: int = 10) -> float:
     .. math::
 
         G_c(h,k) = \frac1{\ell_c}\int_{S^1}\frac{\langle h_\theta, k_\theta\rangle}{|c_\theta|}\,d\theta
-                 = \frac1{\ell_c}\sum_i \frac{1}{\ell^i}\Big\langle h^{i+1}-h^i, \int_{\theta^i}^{\theta^{i+1}} k_\theta\,d\theta\Big\rangle
+                 = \frac1{\ell_c}\sum_i \frac{\Delta\theta}{\ell^i}\int_{\theta^i}^{\theta^{i+1}}
+                   \langle h_\theta, k_\theta\rangle\,d\theta
 
-    with the inner integrals computed by ``order``-point Gauss-Legendre quadrature.
+    (:math:`|c_\theta| = \ell^i/\Delta\theta` on edge ``i``), with the integrals over each edge
+    computed by ``order``-point Gauss-Legendre quadrature.  For a piecewise linear ``h``,
+    :math:`h_\theta = (h^{i+1}-h^i)/\Delta\theta` on edge ``i``.
 
     Parameters
     ----------
-    c, h : array_like, shape (n, d)
-        Polygon and piecewise linear velocity.
+    c : array_like, shape (n, d)
+        Polygon.
+    h : array_like, shape (n, d), or callable
+        A piecewise linear velocity (its vertex values), or the derivative :math:`h_\theta` of
+        any Lipschitz velocity as a callable from angles ``(m,)`` to values ``(m, d)`` (for the
+        converse direction of Lemma 4.6: a velocity that is not piecewise linear has a momentum
+        with an absolutely continuous part).
     k_theta : callable
         The derivative :math:`k_\theta` of a smooth :math:`2\pi`-periodic test field
         ``k``, mapping angles of shape ``(m,)`` to values of shape ``(m, d)``.  The point-mass
@@ -64,7 +72,9 @@ def pair_momentum(c, h, k_theta, order: int = 10) -> float:
     float
     """
     c = as_polygon(c)
-    h = as_vertex_field(h, c.shape, "h")
+    h_theta = h if callable(h) else None
+    if h_theta is None:
+        h = as_vertex_field(h, c.shape, "h")
     if not callable(k_theta):
         raise TypeError(f"k_theta must be a callable of theta, got {type(k_theta).__name__}")
     n, d = c.shape
@@ -76,9 +86,18 @@ def pair_momentum(c, h, k_theta, order: int = 10) -> float:
     values = np.asarray(k_theta(theta), dtype=float)
     if values.shape != (theta.size, d):
         raise ValueError(f"k_theta must return shape (m, {d}) for m angles, got {values.shape}")
-    integral = np.einsum("q,iqd->id", weights, values.reshape(n, order, d)) * half[:, None]
-    ell = _lengths(_edges(c))
-    return float(np.einsum("id,id,i->", _edges(h), integral, 1 / ell) / ell.sum())
+    values = values.reshape(n, order, d)
+    ell = kern.lengths(kern.edges(c))
+    dtheta = 2 * np.pi / n
+    if h_theta is None:   # h_theta is constant on each edge: integrate k_theta alone
+        integrand = np.einsum("id,iqd->iq", kern.edges(h) / dtheta, values)
+    else:
+        hv = np.asarray(h_theta(theta), dtype=float)
+        if hv.shape != (theta.size, d):
+            raise ValueError(f"h must return shape (m, {d}) for m angles, got {hv.shape}")
+        integrand = np.einsum("iqd,iqd->iq", hv.reshape(n, order, d), values)
+    integral = integrand @ weights * half
+    return float(np.sum(integral * dtheta / ell) / ell.sum())
 
 
 def random_trig_field(rng, d: int, modes: int = 5):

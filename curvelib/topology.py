@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import _as_real_array, as_polygon
+from ._validation import as_polygon, as_real_array
 
 __all__ = ["winding_number", "turning_number", "min_nonadjacent_distance", "self_intersections", "close_far_pair"]
 
@@ -32,7 +32,7 @@ def winding_number(c, point=(0.0, 0.0)) -> int:
     c = as_polygon(c, check_edges=False)
     if c.shape[1] != 2:
         raise ValueError(f"c must be planar (d = 2) for a winding number, got d = {c.shape[1]}")
-    p = _as_real_array(point, "point")
+    p = as_real_array(point, "point")
     if p.shape != (2,):
         raise ValueError(f"point must have shape (2,), got {p.shape}")
     a = c - p
@@ -152,7 +152,7 @@ def self_intersections(c, atol: float = 1e-9):
 
 
 def _validate_path(c) -> np.ndarray:
-    arr = _as_real_array(c, "c")
+    arr = as_real_array(c, "c")
     if arr.ndim == 3:
         for k in range(arr.shape[0]):
             as_polygon(arr[k], f"c[{k}]", check_edges=False)

@@ -21,10 +21,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import _kernels as kern
 from ._integrate import integrate
 from ._validation import as_polygon, as_times, as_vertex_field
-from .metric import _velocity, metric
-from .operators import _d_s_adjoint, _edges, _lengths
+from .metric import metric
 
 __all__ = ["unscaled_metric", "unscaled_geodesic_acceleration", "unscaled_shoot"]
 
@@ -32,16 +32,16 @@ __all__ = ["unscaled_metric", "unscaled_geodesic_acceleration", "unscaled_shoot"
 def unscaled_metric(c, h, k) -> float:
     r""":math:`\tilde G_c(h,k) = \ell_c\,G_c(h,k)` (introduction of the paper, non scale-invariant :math:`H^1`)."""
     c = as_polygon(c)
-    return float(_lengths(_edges(c)).sum() * metric(c, h, k))
+    return float(kern.lengths(kern.edges(c)).sum() * metric(c, h, k))
 
 
 def _acceleration(c, u):
-    e, du = _edges(c), _edges(u)
-    ell = _lengths(e)
+    e, du = kern.edges(c), kern.edges(u)
+    ell = kern.lengths(e)
     ell2 = ell**2
-    dE_dc = _d_s_adjoint(ell, (-0.5 * np.einsum("ij,ij->i", du, du) / ell2)[:, None] * e)
-    dM_u = _d_s_adjoint(ell, (-np.einsum("ij,ij->i", e, du) / ell2)[:, None] * du)
-    return _velocity(ell, dE_dc - dM_u) / ell.sum()
+    dE_dc = kern.d_s_adjoint(ell, (-0.5 * np.einsum("ij,ij->i", du, du) / ell2)[:, None] * e)
+    dM_u = kern.d_s_adjoint(ell, (-np.einsum("ij,ij->i", e, du) / ell2)[:, None] * du)
+    return kern.velocity(ell, dE_dc - dM_u) / ell.sum()
 
 
 def unscaled_geodesic_acceleration(c, u) -> np.ndarray:
@@ -66,7 +66,7 @@ def unscaled_shoot(c0, u0, t, *, rtol=1e-10, atol=1e-12):
     t = as_times(t)
     n, d = c0.shape
     c0, u0 = c0 - c0.mean(axis=0), u0 - u0.mean(axis=0)
-    scale = float(_lengths(_edges(c0)).sum())
+    scale = float(kern.lengths(kern.edges(c0)).sum())
 
     def rhs(_t, y):
         c, u = y[: n * d].reshape(n, d), y[n * d:].reshape(n, d)

@@ -21,9 +21,14 @@ from matplotlib.figure import Figure
 
 from .examples import equilateral_polygon, peanut, subdivide
 from .geodesic import shoot
-from .lddmm import gaussian_kernel, lddmm_shoot, min_pairwise_distance, momentum_from_velocity
+from .lddmm import (
+    gaussian_kernel,
+    lddmm_shoot,
+    min_pairwise_distance,
+    momentum_from_velocity,
+)
 from .metric import extended_cometric
-from .plotting import _limits, plot_polygon, update_polygon
+from .plotting import axis_limits, plot_polygon, update_polygon
 
 __all__ = ["GeodesicExplorer", "LDDMMExplorer", "KernelExplorer", "ConvergenceExplorer"]
 
@@ -111,7 +116,7 @@ class GeodesicExplorer(_Explorer):
         super().__init__([self.time, self.scale, self.points], (4.2, 4.2))
         self.ax = self.figure.add_subplot()
         self.recompute()
-        xlim, ylim = _limits(self.geodesic.c)
+        xlim, ylim = axis_limits(self.geodesic.c)
         self.ax.set(xlim=xlim, ylim=ylim)
         self._ref_line = self.ax.plot([], [], "--", color="0.5", lw=1)[0] if reference is not None else None
         self.art = plot_polygon(self.geodesic.c[0], self.ax)
@@ -157,7 +162,7 @@ class LDDMMExplorer(_Explorer):
         self.axes = self.figure.subplots(1, 2)
         self.h1 = shoot(self.q0, self.v0, self.times)
         self.recompute()
-        xlim, ylim = _limits(np.concatenate([self.h1.c, self.lddmm.q]))
+        xlim, ylim = axis_limits(np.concatenate([self.h1.c, self.lddmm.q]))
         self.art = []
         for ax, path, title, color in zip(self.axes, (self.lddmm, self.h1), ("LDDMM (Gaussian)", "H¹"), ("C2", "C1")):
             ax.set(xlim=xlim, ylim=ylim, xticks=[], yticks=[], title=title)
@@ -246,7 +251,7 @@ class ConvergenceExplorer(_Explorer):
         super().__init__([self.time, self.n], (4.6, 4.2))
         self.ax = self.figure.add_subplot()
         self.recompute()
-        xlim, ylim = _limits(self.reference.c)
+        xlim, ylim = axis_limits(self.reference.c)
         self.ax.set(xlim=xlim, ylim=ylim, xticks=[], yticks=[])
         (self.exact_line,) = self.ax.plot([], [], "-", color="0.3", lw=1.2, label="exact")
         self.art = plot_polygon(self.geodesic.c[0], self.ax, color="C0", orientation=False, first_vertex=False)
@@ -261,7 +266,7 @@ class ConvergenceExplorer(_Explorer):
         self.geodesic = shoot(self.curve(theta), self.velocity(theta), self.times, rtol=1e-9, atol=1e-11)
 
     def redraw(self):
-        from .planar import w1inf_error
+        from .convergence import w1inf_error
 
         k = int(np.abs(self.times - self.time.value).argmin())
         ref = self.reference

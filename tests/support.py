@@ -1,4 +1,4 @@
-"""Helpers shared by the tests: Hypothesis strategies and the dense references of curvelib.verification.
+"""Helpers shared by the tests: Hypothesis strategies and the dense references of curvelib.verification.dense.
 
 (Imported as ``support``; a ``conftest`` module cannot be imported by name once there are
 several conftest files.)
@@ -8,7 +8,7 @@ import numpy as np
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
-from curvelib.verification import (  # noqa: F401  (re-exported for the tests)
+from curvelib.verification.dense import (  # noqa: F401  (re-exported for the tests)
     dense_cometric_weights,
     dense_d_s,
     dense_momentum_matrix,

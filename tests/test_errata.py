@@ -76,3 +76,19 @@ def test_unit_length_curves_are_totally_geodesic_for_G(rng):
     lengths = np.array([cl.curve_length(c) for c in res.c])
     np.testing.assert_allclose(lengths, 1.0, atol=1e-9)
     assert np.abs(res.c - res.c[0]).max() > 0.1  # the curve does move
+
+
+def test_corollary_7_2_holds_for_the_metric_without_1_over_length(rng):
+    """Corollary 7.2 (i): the projection of the flat S-geodesic is the geodesic without 1/length, not
+    the G-geodesic; (ii) on the Stiefel manifold (unit length) G = 2 G^S, a homothety."""
+    c0 = random_polygon(rng, 8, 2)
+    c0 = c0 / cl.curve_length(c0)
+    u0 = 0.2 * cl.pi_1(rng.normal(size=c0.shape))
+    t = np.linspace(0, 1.5, 7)
+    flat = cl.exact_planar_geodesic(c0, u0, t, scale_invariant=False).c
+    _, unscaled_path = cl.unscaled.unscaled_shoot(c0, u0, t)
+    np.testing.assert_allclose(flat, unscaled_path, atol=1e-8)
+    assert np.abs(flat - cl.shoot(c0, u0, t).c).max() > 1e-2
+    h = u0 - cl.metric(c0, c0, u0) / cl.metric(c0, c0, c0) * c0      # tangent to unit length
+    G_S = 2 * np.pi / len(c0) * np.sum(np.abs(cl.planar.lift_velocity(c0, h)) ** 2)
+    np.testing.assert_allclose(cl.metric(c0, h, h) / G_S, 2.0, rtol=1e-12)

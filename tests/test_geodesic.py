@@ -1,4 +1,4 @@
-"""Thm g:geo: the acceleration against the Euler-Lagrange equation; shoot and its conservation laws."""
+"""Theorem 4.8: the acceleration against the Euler-Lagrange equation; shoot and its conservation laws."""
 
 import numpy as np
 import pytest
@@ -82,7 +82,9 @@ def test_shoot_conservation_laws(geodesic):
     res, _, _ = geodesic
     E = res.energy
     np.testing.assert_allclose(E, E[0], rtol=1e-9)
-    np.testing.assert_allclose(cl.energy(res.c, res.u), E, rtol=1e-12)
+    # the energy reported, against u^T M u with M the dense momentum matrix from the definition
+    dense = [np.sum(u * (dense_momentum_matrix(c) @ u)) for c, u in zip(res.c[::10], res.u[::10])]
+    np.testing.assert_allclose(E[::10], dense, rtol=1e-12)
     L = cl.angular_momentum(res.c, res.u)
     np.testing.assert_allclose(L - L[0], 0, atol=1e-9 * np.abs(L).max())
     np.testing.assert_allclose(cl.linear_momentum(res.c, res.u), 0, atol=1e-12)

@@ -30,7 +30,8 @@ def test_gradient_against_finite_differences(rng, n, d):
             fd_a[i, k] = (cl.hamiltonian(c, alpha + e) - cl.hamiltonian(c, alpha - e)) / (2 * eps)
     np.testing.assert_allclose(dc, fd_c, atol=1e-7 * np.abs(fd_c).max())
     np.testing.assert_allclose(dalpha, fd_a, atol=1e-7 * np.abs(fd_a).max())
-    np.testing.assert_allclose(dalpha, cl.velocity(c, alpha), rtol=1e-13)
+    # dH/dalpha = K alpha, with K the closed formula of Lemma 5.4 (dense; not the O(n) kernel of velocity)
+    np.testing.assert_allclose(dalpha, cl.extended_cometric(c) @ alpha, atol=1e-12 * np.abs(dalpha).max())
 
 
 @pytest.mark.parametrize("d", [2, 3])

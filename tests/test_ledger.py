@@ -1,25 +1,29 @@
-"""The verification ledger: every listed statement has a check that runs and cites real tests and pages."""
+"""The verification ledger's data (book/ledger.yml) against the tests, the book and the paper.
+
+The checks themselves run in ``python -m curvelib.verification`` (``make check``, ``make test``),
+once; here: that every row cites tests that exist and a chapter of the book, names mutants that
+exist, and that the ledger covers every theorem-like environment of the paper by its printed
+number, with the label -> number table (book/paper_numbers.yml) checked against the LaTeX source.
+"""
 
 import ast
 import re
 from pathlib import Path
 
 import pytest
+import yaml
 
-from curvelib import verification
+from curvelib.verification import load_ledger
+from curvelib.verification.mutants import MUTANTS
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER = ROOT.parent / "shared" / "paper" / "soliton-solutions.tex"
+ENVIRONMENTS = ("theorem", "result", "lemma", "corollary", "definition", "remark", "example")
 
 
 @pytest.fixture(scope="module")
 def ledger():
-    return verification.run_ledger()
-
-
-def test_every_check_runs_and_has_the_expected_status(ledger):
-    failed = [(e.label, e.expect, e.result.status, e.result.figure) for e in ledger if not e.passed]
-    assert not failed, failed
+    return load_ledger(ROOT / "book" / "ledger.yml")
 
 
 def _test_functions(path):
@@ -27,29 +31,74 @@ def _test_functions(path):
     return {node.name for node in ast.walk(tree) if isinstance(node, ast.FunctionDef)}
 
 
-def test_cited_tests_and_notebooks_exist():
+def test_cited_tests_chapters_and_mutants_exist(ledger):
     toc = (ROOT / "_toc.yml").read_text()
-    for entry in verification.LEDGER:
-        assert entry.tests, f"{entry.label} cites no test"
+    names = {m.name for m in MUTANTS}
+    for entry in ledger.entries:
+        if entry.check is None:
+            assert entry.expect == "pending" and entry.pending, f"{entry.key}: a row without a check must say why"
+            continue
+        assert entry.tests, f"{entry.key} cites no test"
+        assert entry.mutants, f"{entry.key} names no mutant of its statement"
+        assert set(entry.mutants) <= names, f"{entry.key}: unknown mutants {set(entry.mutants) - names}"
         for test_id in entry.tests:
             path, name = test_id.split("::")
-            assert name in _test_functions(path), f"{entry.label}: {test_id} does not exist"
-        if entry.notebook:
-            assert (ROOT / "book" / f"{entry.notebook}.ipynb").exists(), entry.notebook
-            assert f"book/{entry.notebook}" in toc, f"{entry.notebook} is not in the table of contents"
+            assert name in _test_functions(path), f"{entry.key}: {test_id} does not exist"
+        assert (ROOT / "book" / f"{entry.chapter}.ipynb").exists(), entry.chapter
+        assert f"book/{entry.chapter}" in toc, f"{entry.chapter} is not in the table of contents"
 
 
-def test_ledger_covers_the_labelled_statements_of_the_paper():
-    """Every lemma/theorem/corollary/example/remark/figure label of Sections 2-7 and App. B is in the ledger."""
+def paper_environments(tex):
+    """``[(printed number, label or None)]`` for every numbered theorem-like environment and figure.
+
+    The preamble makes every environment share the subsection counter (``\\newaliascnt``), so the
+    k-th environment of section s is "s.k"; sections after ``\\appendix`` are lettered.
+    """
+    tex = tex[tex.index(r"\begin{document}"):]
+    pattern = (r"\\(section)(\*?)\{|\\(appendix)\b|\\begin\{(" + "|".join(ENVIRONMENTS) + r"|figure)\}"
+               r"|\\label\{([^}]*)\}")
+    section, appendix, k, figure, found, last = 0, False, 0, 0, [], None
+    for m in re.finditer(pattern, tex):
+        if m.group(1):
+            if not m.group(2):
+                section, k = section + 1, 0
+            last = None
+        elif m.group(3):
+            appendix, section = True, 0
+        elif m.group(4) == "figure":
+            figure += 1
+            last = [f"Figure {figure}", None]
+            found.append(last)
+        elif m.group(4):
+            k += 1
+            name = chr(ord("A") + section - 1) if appendix else str(section)
+            last = [f"{m.group(4).capitalize()} {name}.{k}", None]
+            found.append(last)
+        elif m.group(5) and last is not None and last[1] is None:
+            last[1] = m.group(5)
+    return [tuple(x) for x in found]
+
+
+@pytest.fixture(scope="module")
+def environments():
     if not PAPER.exists():
         pytest.skip(f"the paper is not at {PAPER}")
-    tex = PAPER.read_text()
-    body = tex[tex.index(r"\section{A first order metric"):]
-    appendix_a = body[body.index(r"\section{Smoothness of the arc length"):body.index(r"\section{The cometric on the space")]
-    body = body.replace(appendix_a, "")
-    labels = set(re.findall(r"\\label\{((?:def|thm|lem|cor|rem|ex|fig):[^}]*)\}", body))
-    covered = set()
-    for entry in verification.LEDGER:
-        covered |= set(re.findall(r"(?:def|thm|lem|cor|rem|ex|fig):[\w:]+", entry.label))
-    missing = labels - covered - set(verification.NOT_COMPUTABLE) - {"thm:p:mom", "thm:p:cometric"}
-    assert not missing, f"labels without a ledger row or a reason: {sorted(missing)}"
+    return paper_environments(PAPER.read_text())
+
+
+def test_paper_numbers_table_matches_the_latex_source(environments):
+    table = yaml.safe_load((ROOT / "book" / "paper_numbers.yml").read_text())["labels"]
+    from_tex = {label: number for number, label in environments if label}
+    wrong = {label: (number, from_tex.get(label)) for label, number in table.items()
+             if not label.startswith("sec:") and from_tex.get(label) != number}
+    assert not wrong, f"label: (table, LaTeX) disagree: {wrong}"
+    assert set(from_tex) <= set(table), f"labels missing from the table: {set(from_tex) - set(table)}"
+
+
+def test_ledger_covers_every_environment_of_the_paper(ledger, environments):
+    """Every theorem-like environment and figure, labelled or not, has a row or a reason (Sections 2-7, A, B)."""
+    covered = {re.sub(r" \(.*\)$", "", p) for e in ledger.entries for p in e.paper} | set(ledger.not_computable)
+    missing = [number for number, _ in environments if number not in covered]
+    assert not missing, f"statements without a ledger row or a reason: {missing}"
+    unknown = covered - {number for number, _ in environments} - {"Section 5"}
+    assert not unknown, f"ledger rows for statements the paper does not have: {unknown}"

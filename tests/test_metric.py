@@ -3,7 +3,12 @@
 import numpy as np
 import pytest
 from hypothesis import given
-from support import dense_cometric_weights, dense_momentum_matrix, polygons, random_polygon
+from support import (
+    dense_cometric_weights,
+    dense_momentum_matrix,
+    polygons,
+    random_polygon,
+)
 
 import curvelib as cl
 

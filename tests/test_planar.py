@@ -5,7 +5,7 @@ import pytest
 from support import random_polygon
 
 import curvelib as cl
-from curvelib import planar
+from curvelib import convergence, planar
 from curvelib.examples import bean, bean_velocity, piecewise_linear_curve
 
 
@@ -57,7 +57,7 @@ def test_w1inf_error_of_inscribed_polygon():
         polygon = c[:: m // n]
         s = np.sin(x) / x
         expected = (1 - np.cos(x)) + np.sqrt(1 + s**2 - 2 * s * np.cos(x))
-        assert planar.w1inf_error(theta, c, ct, polygon) == pytest.approx(expected, rel=1e-9)
+        assert convergence.w1inf_error(theta, c, ct, polygon) == pytest.approx(expected, rel=1e-9)
 
 
 def test_smooth_reference_at_time_zero():
@@ -69,7 +69,7 @@ def test_smooth_reference_at_time_zero():
 
 def test_observed_convergence_rates():
     """scikit-fem style: fit log error against log n and assert the order."""
-    study = planar.convergence_study(bean, bean_velocity, 2 ** np.arange(4, 10), 0.5)
+    study = convergence.convergence_study(bean, bean_velocity, 2 ** np.arange(4, 10), 0.5)
     assert study.rates["error_T"] >= 0.9
     assert study.rates["error_sup"] >= 0.9
     assert study.rates["vertex_error"] >= 1.8
@@ -79,7 +79,7 @@ def test_observed_convergence_rates():
 def test_on_grid_polygon_is_exact(rng):
     c0 = random_polygon(rng, 5, 2)
     u0 = 0.3 * rng.normal(size=(5, 2))
-    study = planar.polygon_convergence_study(cl.subdivide(c0, 64), cl.subdivide(u0, 64), [5, 10, 20, 40], 0.5)
+    study = convergence.polygon_convergence_study(cl.subdivide(c0, 64), cl.subdivide(u0, 64), [5, 10, 20, 40], 0.5)
     np.testing.assert_array_less(study.vertex_error, 1e-11)
     np.testing.assert_array_less(study.error_sup, 1e-8)
 
@@ -94,6 +94,6 @@ def test_piecewise_linear_curve_and_errors():
     with pytest.raises(ValueError, match="planar"):
         planar.lift(np.eye(3))
     with pytest.raises(ValueError, match="multiple of every n"):
-        planar.polygon_convergence_study(c, c, [7], 1.0)
+        convergence.polygon_convergence_study(c, c, [7], 1.0)
     with pytest.raises(ValueError, match="reference must be"):
-        planar.polygon_convergence_study(c, 0 * c, [10], 1.0, reference="nope")
+        convergence.polygon_convergence_study(c, 0 * c, [10], 1.0, reference="nope")

@@ -39,3 +39,24 @@ def test_pair_momentum_validates_the_field(rng):
         cl.pair_momentum(c, c, 3.0)
     with pytest.raises(ValueError, match="k_theta must return shape"):
         cl.pair_momentum(c, c, lambda th: th)
+
+
+def test_smooth_velocity_has_an_absolutely_continuous_momentum(rng):
+    """Lemma 4.6, converse: for h not piecewise linear the momentum charges the inside of an edge.
+
+    Tested with test fields supported inside edge 0: zero for any piecewise linear h; for a
+    smooth h the integration-by-parts value -(1/L)(dtheta/ell^0) int <h_thth, k> dtheta.
+    """
+    c = random_polygon(rng, 6, 2)
+    dtheta = 2 * np.pi / 6
+    a, b = rng.normal(size=(2, 2))
+    inside = (lambda th: (th > 0) & (th < dtheta))
+    k_theta = (lambda th: (inside(th) * np.pi / dtheta * np.sin(2 * np.pi * th / dtheta))[:, None] * a)
+    assert abs(cl.pair_momentum(c, rng.normal(size=c.shape), k_theta, order=20)) < 1e-14
+    value = cl.pair_momentum(c, lambda th: np.cos(th)[:, None] * b, k_theta, order=20)   # h = sin(theta) b
+    th = np.linspace(0, dtheta, 20001)
+    integrand = -np.sin(th) * np.sin(np.pi * th / dtheta) ** 2 * (a @ b)                   # <h_thth, k>
+    ell0, L = cl.edge_lengths(c)[0], cl.curve_length(c)
+    expected = -(1 / L) * (dtheta / ell0) * np.trapezoid(integrand, th)
+    assert abs(expected) > 1e-3
+    np.testing.assert_allclose(value, expected, rtol=1e-7)

@@ -4,7 +4,13 @@ import numpy as np
 import pytest
 
 import curvelib as cl
-from curvelib.plotting import animate, plot_momenta, plot_polygon, plot_snapshots, update_polygon
+from curvelib.plotting import (
+    animate,
+    plot_momenta,
+    plot_polygon,
+    plot_snapshots,
+    update_polygon,
+)
 from curvelib.widgets import GeodesicExplorer
 
 
@@ -83,7 +89,7 @@ def test_plot_convergence():
     from curvelib.examples import bean, bean_velocity
     from curvelib.plotting import plot_convergence
 
-    study = cl.planar.convergence_study(bean, bean_velocity, [8, 16, 32], 0.3)
+    study = cl.convergence.convergence_study(bean, bean_velocity, [8, 16, 32], 0.3)
     fig = plot_convergence({"a": study, "b": study}, "t")
     assert len(fig.axes) == 2
     np.testing.assert_allclose(fig.axes[0].lines[0].get_ydata(), study.error_T)

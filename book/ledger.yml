@@ -1,0 +1,219 @@
+# The verification ledger's data: one row per computable statement of the paper, by its printed
+# number (book/paper_numbers.yml maps LaTeX labels to numbers).
+#
+#   paper      the statement(s), as numbered in the PDF
+#   statement  what is claimed, in a line
+#   check      the check in curvelib.verification.checks (CHECKS[name]); none: pending
+#   expect     the status the check must give: holds, holds after correction, reproduced figure, pending
+#   tests      the tests that check the same claim (they run against every mutant too)
+#   chapter    the book chapter that shows it
+#   mutants    mutants of this statement (curvelib.verification.mutants) that the check must catch
+#
+# `python -m curvelib.verification [--mutants]` runs it; book/ledger.ipynb renders it.
+rows:
+  - paper: [Lemma 2.7, Lemma 3.2]
+    statement: D_s^{-1} inverts D_s between the mean-zero spaces (discrete form)
+    check: operators
+    tests: [tests/test_operators.py::test_d_s_inverse_is_inverse_on_its_domain]
+    chapter: polygons
+    mutants: [Ds^-1-off-by-one]
+  - paper: [Lemma 3.4]
+    statement: O(n) formulas for D_s, D_s^{-1}, pi_0, pi_1, D_s^*, (D_s^*)^{-1}
+    check: operators
+    tests: [tests/test_operators.py::test_d_s_inverse_is_inverse_on_its_domain,
+            tests/test_operators.py::test_d_s_adjoint_inverse, tests/test_operators.py::test_pi_0_is_ds_orthogonal_projection]
+    chapter: polygons
+    mutants: [Ds^-1-off-by-one, Ds*-wrong-neighbour, pi0-arithmetic-mean]
+  - paper: [Lemma 2.5]
+    statement: G is non-degenerate on mean-zero velocities (its kernel is the constants)
+    check: nondegenerate
+    tests: [tests/test_metric.py::test_metric_and_momentum_against_dense]
+    chapter: polygons
+    mutants: [momentum-1/length, Ds*-wrong-neighbour]
+  - paper: [Remark 2.6]
+    statement: G is invariant under reparametrizations and scalings
+    check: invariance
+    tests: [tests/test_invariance.py::test_metric_invariances]
+    chapter: polygons
+    mutants: [metric-1/length]
+  - paper: [Theorem 3.5]
+    statement: metric, momentum and cometric of polygons
+    check: metric
+    tests: [tests/test_metric.py::test_cometric_against_double_sum_and_pinv,
+            tests/test_metric.py::test_metric_and_momentum_against_dense]
+    chapter: polygons
+    mutants: [metric-1/length, momentum-1/length, lemma54-printed-pairing]
+  - paper: [Lemma B.1, Lemma B.2]
+    statement: momentum (1/L) D_s^*(D_s h ds); cometric through (D_s^*)^{-1}
+    check: appendix_b
+    tests: [tests/test_metric.py::test_velocity_inverts_momentum]
+    chapter: polygons
+    mutants: [momentum-1/length, Ds*-wrong-neighbour]
+  - paper: [Theorem 4.1]
+    statement: polygons are totally geodesic
+    check: totally_geodesic
+    tests: [tests/test_examples.py::test_total_geodesy_random_polygon, tests/test_planar.py::test_closed_form_matches_shoot]
+    chapter: self_intersection
+    mutants: [acceleration-x1.05]
+  - paper: [Remark 4.3]
+    statement: polygons are totally geodesic in the space of curves modulo rotations
+    check: null
+    pending: needs the horizontal projection (the open-curves-and-rotations issue)
+    tests: []
+  - paper: [Remark 4.4]
+    statement: open polygons are totally geodesic in the space of open curves
+    check: null
+    pending: needs open polygons (the open-curves-and-rotations issue)
+    tests: []
+  - paper: [Lemma 4.6, Corollary 4.7]
+    statement: momenta of polygon geodesics are sums of point masses at the vertices
+    check: soliton
+    tests: [tests/test_solitons.py::test_momentum_is_point_masses]
+    chapter: self_intersection
+    mutants: [pair-momentum-dtheta]
+  - paper: [Lemma 4.6 (converse)]
+    statement: a velocity that is not piecewise linear has a momentum that is not a sum of point masses
+    check: momentum_converse
+    tests: [tests/test_solitons.py::test_smooth_velocity_has_an_absolutely_continuous_momentum]
+    chapter: self_intersection
+    mutants: [pair-momentum-dtheta]
+  - paper: [Theorem 4.8]
+    statement: the geodesic equation of polygons
+    check: geodesic_equation
+    tests: [tests/test_geodesic.py::test_acceleration_is_euler_lagrange]
+    chapter: polygons
+    mutants: [thm48-Gcu-term, thm48-Guu-term, thm48-edu-term, thm48-du2-term, thm48-no-pi0, thm48-Ds^-1-off-by-one,
+              thm48-1/length, acceleration-x1.05]
+  - paper: [Example 4.9]
+    statement: the closed-form self-intersecting geodesic of four points
+    check: self_intersection
+    tests: [tests/test_topology.py::test_example_intersects_exactly_at_multiples_of_half_pi]
+    chapter: self_intersection
+    mutants: [winding-orientation, thm48-Guu-term]
+  - paper: [Figure 1]
+    statement: the 4-point self-intersecting geodesic
+    check: fig_selfintersection
+    expect: reproduced figure
+    tests: [tests/test_examples.py::test_self_intersection_closed_form]
+    chapter: self_intersection
+    mutants: [acceleration-x1.05]
+  - paper: [Figure 2]
+    statement: the 8-point geodesic
+    check: fig_selfintersection4
+    expect: reproduced figure
+    tests: [tests/test_examples.py::test_self_intersection_8_is_subdivided_square]
+    chapter: self_intersection
+    mutants: [acceleration-x1.05]
+  - paper: [Theorem 2.8]
+    statement: the geodesic equation on Lipschitz curves, evaluated along an exact smooth geodesic
+    check: smooth_geodesic_equation
+    tests: [tests/test_smooth.py::test_exact_smooth_geodesic_solves_theorem_2_8]
+    chapter: convergence
+    mutants: [thm28-Dsu2-term, radial-rate-x2]
+  - paper: [Remark 4.10]
+    statement: geodesics of piecewise linear interpolants converge in W^{1,inf} at rate O(1/n)
+    check: convergence_remark
+    tests: [tests/test_planar.py::test_observed_convergence_rates]
+    chapter: convergence
+    mutants: [acceleration-x1.03]
+  - paper: [Lemma 5.2]
+    statement: K_c is the Moore-Penrose pseudo-inverse of G_c
+    check: pseudo_inverse
+    tests: [tests/test_metric.py::test_extended_cometric_is_pseudo_inverse]
+    chapter: hamiltonian
+    mutants: [lemma54-constant-term, lemma54-kappa-term]
+  - paper: [Theorem 5.3]
+    statement: Hamilton's equations on P^1 give the geodesics; only the zero-sum part of alpha(0) matters
+    check: hamiltonian_theorem
+    tests: [tests/test_hamiltonian.py::test_hamiltonian_flow_is_the_geodesic]
+    chapter: hamiltonian
+    mutants: [hamiltonian-gradient-factor, velocity-keeps-mean]
+  - paper: [Section 5 (conservation laws)]
+    statement: energy, angular and scaling momentum are conserved along geodesics
+    check: conservation
+    tests: [tests/test_geodesic.py::test_shoot_conservation_laws]
+    chapter: hamiltonian
+    mutants: [thm48-Gcu-term]
+  - paper: [Lemma 5.4]
+    statement: closed formula for K_ij (printed with <alpha^i, alpha^j>)
+    check: extended_cometric
+    expect: holds after correction
+    tests: [tests/test_errata.py::test_extended_cometric_pairs_alpha_with_beta]
+    chapter: errata
+    mutants: [lemma54-kappa-term]
+  - paper: [Lemma 5.4 (proof)]
+    statement: Steps 1-4 of the proof (Step 3 printed with lambda^k)
+    check: extended_cometric_steps
+    expect: holds after correction
+    tests: [tests/test_errata.py::test_step_3_of_the_proof_needs_ell_not_lambda]
+    chapter: errata
+    mutants: [lemma54-step3-lambda]
+  - paper: [Lemma 6.3]
+    statement: the extended H^1 cometric on landmarks is K(q) kron I_d
+    check: landmark_cometric
+    tests: [tests/test_hamiltonian.py::test_hamiltonian_matches_dense_extended_cometric]
+    chapter: kernels
+    mutants: [lemma54-constant-term]
+  - paper: [Remark 6.4]
+    statement: H^1 weights depend only on edge lengths, Gaussian weights on distances
+    check: interpretation
+    tests: [tests/test_lddmm.py::test_equilateral_polygon_has_equal_edges]
+    chapter: kernels
+    mutants: [lemma54-kappa-term]
+  - paper: [Figure 3]
+    statement: H^1 against Gaussian kernel weights at a folded landmark
+    check: fig_kernels3
+    expect: reproduced figure
+    tests: [tests/test_lddmm.py::test_kernel_definition]
+    chapter: kernels
+    mutants: [kernel-width]
+  - paper: [Figure 4]
+    statement: the LDDMM geodesic from the data of Figure 2; its landmarks never touch
+    check: fig_lddmm1
+    expect: reproduced figure
+    tests: [tests/test_lddmm.py::test_shoot_conserves_hamiltonian_and_solves_the_equations]
+    chapter: lddmm
+    mutants: [lddmm-gradient-sign]
+  - paper: [Lemma 7.1]
+    statement: the basic mapping is a local isometry onto the curves with the metric G
+    check: basic_mapping
+    expect: holds after correction
+    tests: [tests/test_errata.py::test_basic_mapping_is_not_an_isometry_for_G]
+    chapter: errata
+    mutants: [lift-velocity-factor-2]
+  - paper: [Corollary 7.2]
+    statement: (i) geodesics on S project to geodesics of G; (ii) Phi is a local isometry from the Stiefel manifold
+    check: corollary_basic
+    expect: holds after correction
+    tests: [tests/test_errata.py::test_corollary_7_2_holds_for_the_metric_without_1_over_length]
+    chapter: errata
+    mutants: [unscaled-energy-term, radial-rate-x2]
+  - paper: [Remark 7.3]
+    statement: the unit-length curves are not totally geodesic
+    check: unit_length_remark
+    expect: holds after correction
+    tests: [tests/test_errata.py::test_unit_length_curves_are_totally_geodesic_for_G,
+            tests/test_unscaled.py::test_unscaled_acceleration_is_euler_lagrange]
+    chapter: errata
+    mutants: [unscaled-energy-term]
+
+# Theorem-like environments that are not computable statements, with the reason.
+not_computable:
+  Definition 2.1: definition (Lipschitz immersions)
+  Theorem 2.2: functional-analytic structure of the space of Lipschitz immersions
+  Remark 2.3: other representations of the quotient by translations (a discussion)
+  Definition 2.4: definition (implemented as curvelib.metric)
+  Theorem 2.9: local well-posedness of the exponential map (infinite-dimensional)
+  Definition 3.1: definition (the spaces of piecewise constant and linear functions)
+  Definition 3.3: definition (the array conventions of curvelib)
+  Remark 4.2: discussion of other metrics
+  Definition 4.5: definition of solitons (it writes h where c_t is meant; see the errata chapter)
+  Definition 5.1: definition (implemented as curvelib.hamiltonian)
+  Definition 6.1: definition of landmark spaces
+  Definition 6.2: definition of the metric induced by a reproducing kernel Hilbert space
+  Result A.1: smoothness in the convenient calculus (functional analysis)
+  Lemma A.2: smoothness of the arc-length derivative (functional analysis)
+  Lemma A.3: smoothness of the arc-length derivative (functional analysis)
+  Corollary A.4: smoothness of the arc-length derivative (functional analysis)
+  Lemma A.5: Frechet differentiability (functional analysis)
+  Corollary A.6: Frechet differentiability (functional analysis)

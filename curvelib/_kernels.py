@@ -1,0 +1,144 @@
+r"""Shared low-level kernels: O(n) arc-length calculus on validated arrays.
+
+Private to curvelib.  The functions take arrays that the public API has already
+validated (and precomputed edge lengths ``ell`` of shape ``(n,)`` where they need them);
+they never check their input.  Vertex-major arrays have shape ``(n, d)``; the ``_cm``
+kernels work coordinate-major, on ``(d, n)`` arrays, so that each row streams through
+contiguous memory.  The formulas are those of Lemma 3.4 and Theorem 3.5 of the paper;
+the public functions in :mod:`curvelib.operators` and :mod:`curvelib.metric` document them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def edges(c: np.ndarray) -> np.ndarray:
+    """Edge vectors ``c[i+1] - c[i]`` (cyclic), shape ``(n, d)``."""
+    e = np.empty_like(c)
+    np.subtract(c[1:], c[:-1], out=e[:-1])
+    np.subtract(c[0], c[-1], out=e[-1])
+    return e
+
+
+def edge_diff_cm(x: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """Cyclic forward differences along the vertex axis of a coordinate-major ``(d, n)`` array."""
+    np.subtract(x[:, 1:], x[:, :-1], out=out[:, :-1])
+    np.subtract(x[:, 0], x[:, -1], out=out[:, -1])
+    return out
+
+
+def lengths_cm(e: np.ndarray) -> np.ndarray:
+    """Edge lengths from coordinate-major edges ``(d, n)``, accumulated row by row (d is small)."""
+    ell = e[0] * e[0]
+    for k in range(1, len(e)):
+        ell += e[k] * e[k]
+    return np.sqrt(ell, out=ell)
+
+
+def lengths(e: np.ndarray) -> np.ndarray:
+    return np.sqrt(np.einsum("ij,ij->i", e, e))
+
+
+def tail_sums(x: np.ndarray) -> np.ndarray:
+    """``out[i] = x[i:].sum(axis=0)`` by one reversed cumulative sum."""
+    return np.cumsum(x[::-1], axis=0)[::-1]
+
+
+def exclusive_cumsum(x: np.ndarray) -> np.ndarray:
+    """``out[i] = x[:i].sum(axis=0)``; ``out[0] = 0``."""
+    out = np.empty_like(x)
+    out[0] = 0.0
+    np.cumsum(x[:-1], axis=0, out=out[1:])
+    return out
+
+
+def column_mean(x: np.ndarray) -> np.ndarray:
+    """Mean over the vertex axis of an ``(n, d)`` array.
+
+    A matrix-vector product: numpy's ``x.mean(axis=0)`` on a C-ordered array with small
+    ``d`` is several times slower (strided reduction) than this BLAS call.
+    """
+    return np.full(x.shape[0], 1.0 / x.shape[0]) @ x
+
+
+def pi_0(ell: np.ndarray, k: np.ndarray) -> np.ndarray:
+    return k - (ell @ k) / ell.sum()
+
+
+def d_s(ell: np.ndarray, h: np.ndarray) -> np.ndarray:
+    return edges(h) / ell[:, None]
+
+
+def d_s_inverse(ell: np.ndarray, k: np.ndarray) -> np.ndarray:
+    h = exclusive_cumsum(k * ell[:, None])
+    h -= column_mean(h)
+    return h
+
+
+def d_s_adjoint(ell: np.ndarray, beta: np.ndarray) -> np.ndarray:
+    b = beta / ell[:, None]
+    return np.roll(b, 1, axis=0) - b
+
+
+def d_s_adjoint_inverse_over_ds(ell: np.ndarray, alpha: np.ndarray) -> np.ndarray:
+    r"""``((D_s^*)^{-1} alpha / ds)^i = (1/L) sum_j alpha^j lambda^j - sum_{j<=i} alpha^j``.
+
+    Uses :math:`\sum_j \alpha^j\lambda^j = \sum_m \ell^m A^m` with the inclusive
+    cumulative sum :math:`A^m = \sum_{j\le m}\alpha^j`, so the result is
+    :math:`\bar A - A` with the :math:`\ell`-weighted mean :math:`\bar A`.
+    """
+    A = np.cumsum(alpha, axis=0)
+    return (ell @ A) / ell.sum() - A
+
+
+
+
+
+
+
+def velocity_cm(ell: np.ndarray, A: np.ndarray) -> np.ndarray:
+    r"""Kernel of :func:`velocity` on a coordinate-major covector ``A`` (shape ``(d, n)``, overwritten).
+
+    ``L * D_s^{-1}((D_s^*)^{-1}(alpha - mean) / ds)``: rows are contiguous, so each cumulative
+    sum and product streams through memory (the ``(n, d)`` layout is several times slower).
+    """
+    n = ell.size
+    A -= (A.sum(axis=1) / n)[:, None]          # iota_1^*: remove the mean
+    np.cumsum(A, axis=1, out=A)                 # A^m = sum_{j <= m} alpha^j
+    length = ell.sum()
+    np.subtract(((A @ ell) / length)[:, None], A, out=A)   # (D_s^*)^{-1} alpha / ds
+    A *= ell
+    h = np.empty_like(A)
+    h[:, 0] = 0.0
+    np.cumsum(A[:, :-1], axis=1, out=h[:, 1:])  # D_s^{-1}: exclusive cumulative sum ...
+    h -= (h.sum(axis=1) / n)[:, None]           # ... made mean-zero
+    h *= length
+    return h
+
+
+def velocity(ell: np.ndarray, alpha: np.ndarray) -> np.ndarray:
+    """:func:`velocity` for an ``(n, d)`` covector and precomputed edge lengths."""
+    return velocity_cm(ell, np.array(alpha.T, order="C")).T
+
+
+def spectral_derivative(values):
+    """Derivative along axis 0 of samples ``(m, ...)`` of a smooth 2 pi-periodic function on the grid 2 pi j / m."""
+    m = values.shape[0]
+    k = np.fft.fftfreq(m, d=1.0 / m)
+    ik = 1j * k
+    if m % 2 == 0:
+        ik[m // 2] = 0.0  # the Nyquist mode has no derivative on the grid
+    return np.real(np.fft.ifft(ik[:, None] * np.fft.fft(values, axis=0), axis=0))
+
+
+def spectral_antiderivative(values):
+    """Mean-zero periodic antiderivative along axis -2 of (..., m, 2) values with zero mean."""
+    m = values.shape[-2]
+    k = np.fft.fftfreq(m, d=1.0 / m)
+    F = np.fft.fft(values, axis=-2)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        G = np.where(k[:, None] != 0, F / (1j * k[:, None]), 0.0)
+    if m % 2 == 0:
+        G[..., m // 2, :] = 0.0
+    return np.real(np.fft.ifft(G, axis=-2))

@@ -1,0 +1,516 @@
+r"""One check per computable statement of the paper: the figure it measures and its status.
+
+Each ``check_*`` function computes one figure (a largest deviation from an independent
+computation, or an observed rate) and returns a :class:`Check` with the status it implies:
+``"holds"``; ``"holds after correction"`` (refuted as printed, the corrected statement of
+``correction`` holds); ``"reproduced figure"``; otherwise ``"fails"``.  Every check compares
+curvelib with something that shares no code with the formula under test (dense matrices from
+the definitions, finite differences, the closed form of Section 7, the continuous equation of
+Theorem 2.8), so that a wrong formula changes the status: ``python -m curvelib.verification
+--mutants`` shows which deliberate bugs each check catches.
+
+:data:`CHECKS` maps the names used by the ledger's data (``book/ledger.yml``) to the functions.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import convergence, examples, planar, solitons, unscaled
+from ..conservation import angular_momentum, scaling_momentum
+from ..geodesic import geodesic_acceleration, shoot
+from ..hamiltonian import shoot_hamiltonian
+from ..lddmm import (
+    gaussian_kernel,
+    lddmm_shoot,
+    min_pairwise_distance,
+    momentum_from_velocity,
+)
+from ..metric import cometric, extended_cometric, metric, momentum, velocity
+from ..operators import (
+    curve_length,
+    d_s,
+    d_s_adjoint,
+    d_s_adjoint_inverse,
+    d_s_inverse,
+    edge_lengths,
+    pi_0,
+    pi_1,
+    times_ds,
+)
+from ..smooth import smooth_geodesic_acceleration
+from ..topology import close_far_pair, self_intersections, winding_number
+from .dense import (
+    dense_cometric_weights,
+    dense_d_s,
+    dense_momentum_matrix,
+    extended_cometric_steps,
+    hamiltonian_hessian,
+    lstsq_inverse,
+    penrose_residuals,
+    random_polygon,
+)
+
+__all__ = ["Check", "CHECKS"]
+
+
+@dataclass
+class Check:
+    """The outcome of one check: the figure measured and the resulting status."""
+
+    figure: float
+    what: str
+    status: str = "holds"
+    correction: str = ""
+
+    def __post_init__(self):
+        self.figure = float(self.figure)
+
+
+def _verdict(figure, tol, greater=False):
+    ok = figure >= tol if greater else figure <= tol
+    return "holds" if ok else "fails"
+
+
+def _erratum(printed_error, corrected_error, tol=1e-9, printed_tol=1e-3):
+    """Status of a statement refuted as printed (error > printed_tol) whose correction holds (error <= tol)."""
+    return "holds after correction" if printed_error > printed_tol and corrected_error <= tol else "fails"
+
+
+def _rel(a, b):
+    a, b = np.asarray(a), np.asarray(b)
+    return float(np.abs(a - b).max() / max(np.abs(b).max(), 1e-300))
+
+
+def _polygons(seed=0, shapes=((5, 2), (9, 2), (8, 3))):
+    rng = np.random.default_rng(seed)
+    return rng, [random_polygon(rng, n, d) for n, d in shapes]
+
+
+def _largest_deviation(deviations, seed, shapes=((5, 2), (9, 2), (8, 3))) -> float:
+    """Largest of the values ``deviations(rng, c)`` returns, over seeded random polygons of the given shapes."""
+    rng, polys = _polygons(seed, shapes)
+    return float(max(max(deviations(rng, c)) for c in polys))
+
+
+def check_operators():
+    def deviations(rng, c):
+        n, d = c.shape
+        h = rng.normal(size=(n, d))
+        k = pi_0(c, rng.normal(size=(n, d)))
+        alpha = pi_1(rng.normal(size=(n, d)))
+        D = dense_d_s(c)
+        return (_rel(d_s(c, h), D @ h), _rel(d_s_inverse(c, k), lstsq_inverse(D, k, np.ones(n) / n)),
+                _rel(d_s_adjoint(c, h), D.T @ h),
+                _rel(d_s_adjoint_inverse(c, alpha), lstsq_inverse(D.T, alpha, np.ones(n))))
+
+    dev = _largest_deviation(deviations, 1)
+    return Check(dev, "largest relative deviation of D_s, D_s^-1, D_s^*, (D_s^*)^-1 from dense references",
+                 _verdict(dev, 1e-10))
+
+
+def check_metric():
+    def deviations(rng, c):
+        h, k = rng.normal(size=(2,) + c.shape)
+        a, b = pi_1(h), pi_1(k)
+        M = dense_momentum_matrix(c)
+        dual = cometric(c, a, b)
+        return (_rel(np.einsum("ij,ik,jk->", M, h, k), metric(c, h, k)), _rel(momentum(c, h), M @ h),
+                _rel(np.einsum("ij,ik,jk->", np.linalg.pinv(M), a, b), dual),
+                _rel(np.einsum("ij,ik,jk->", dense_cometric_weights(c), a, b), dual))
+
+    dev = _largest_deviation(deviations, 2)
+    return Check(dev, "metric, momentum and cometric against the dense double sums and pinv", _verdict(dev, 1e-9))
+
+
+def check_nondegenerate():
+    """G has the constants as its only kernel, and its spectrum obeys bounds from the definition.
+
+    With M the matrix of curvelib's momentum (columns ``momentum(c, e_j)``) and
+    ``M = D^T diag(1/ell) D / L``: ``lambda_2(M) >= lambda_2(D^T D) / (L max ell)`` and
+    ``lambda_max(M) <= lambda_max(D^T D) / (L min ell)``, ``lambda(D^T D) = 2 - 2 cos(2 pi k / n)``.
+    The figure is the smallest ratio of a computed eigenvalue to its bound (>= 1 when it holds).
+    """
+    _, polys = _polygons(3)
+    worst, kernel_ok = np.inf, True
+    for c in polys:
+        n = len(c)
+        M = np.array([momentum(c, np.outer(np.eye(n)[j], [1.0] + [0.0] * (c.shape[1] - 1)))[:, 0]
+                      for j in range(n)]).T
+        ev = np.linalg.eigvalsh(0.5 * (M + M.T))
+        ell, L = edge_lengths(c), curve_length(c)
+        laplace = 2 - 2 * np.cos(2 * np.pi * np.arange(n) / n)
+        kernel = np.abs(M @ np.ones(n)).max() / np.abs(M).max()      # constants are in the kernel
+        lower = ev[1] / (np.sort(laplace)[1] / (L * ell.max()))
+        upper = (laplace.max() / (L * ell.min())) / ev[-1]
+        worst = min(worst, lower, upper)
+        kernel_ok = kernel_ok and kernel < 1e-12 and abs(ev[0]) < 1e-12 * ev[-1]
+    return Check(worst, "smallest ratio of an eigenvalue of curvelib's momentum matrix to its bound from the "
+                        "definition (kernel = constants)", "holds" if worst >= 1 - 1e-12 and kernel_ok else "fails")
+
+
+def check_invariance():
+    def deviations(rng, c):
+        n, d = c.shape
+        h, k = rng.normal(size=(2, n, d))
+        g = metric(c, h, k)
+        Q = np.linalg.qr(rng.normal(size=(d, d)))[0]
+        sub = [examples.subdivide(x, 3) for x in (c, h, k)]
+        return (_rel(metric(c @ Q.T, h @ Q.T, k @ Q.T), g), _rel(metric(3.7 * c, 3.7 * h, 3.7 * k), g),
+                _rel(metric(*sub), g))
+
+    dev = _largest_deviation(deviations, 4)
+    return Check(dev, "rotations, scalings, and reparametrization by subdivision leave G unchanged",
+                 _verdict(dev, 1e-10))
+
+
+def check_appendix_b():
+    def deviations(rng, c):
+        h = rng.normal(size=c.shape)
+        L = curve_length(c)
+        a, b = pi_1(rng.normal(size=c.shape)), pi_1(rng.normal(size=c.shape))
+        ell = edge_lengths(c)[:, None]
+        A, B = d_s_adjoint_inverse(c, a) / ell, d_s_adjoint_inverse(c, b) / ell
+        M = dense_momentum_matrix(c)
+        # both sides of Lemma B.1 against the dense matrix of the definition (the operators are
+        # curvelib's; a wrong D_s^* would agree with a momentum built from it)
+        return (_rel(momentum(c, h), M @ h), _rel(d_s_adjoint(c, times_ds(c, d_s(c, h))) / L, M @ h),
+                _rel(L * np.sum(ell * A * B), np.einsum("ij,ik,jk->", np.linalg.pinv(M), a, b)))
+
+    dev = _largest_deviation(deviations, 16)
+    return Check(dev, "momentum = (1/L) D_s^*(D_s h ds) and G^-1 = L int <(D_s^*)^-1 a/ds, (D_s^*)^-1 b/ds> ds",
+                 _verdict(dev, 1e-9))
+
+
+def check_geodesic_equation():
+    def deviations(rng, c):
+        u = pi_1(rng.normal(size=c.shape))
+        eps = 1e-6
+        grad = np.zeros_like(c)
+        for idx in np.ndindex(*c.shape):
+            e = np.zeros_like(c)
+            e[idx] = eps
+            grad[idx] = (metric(c + e, u, u) - metric(c - e, u, u)) / (4 * eps)
+        dG = (momentum(c + eps * u, u) - momentum(c - eps * u, u)) / (2 * eps)
+        return (_rel(geodesic_acceleration(c, u), np.linalg.pinv(dense_momentum_matrix(c)) @ (grad - dG)),)
+
+    dev = _largest_deviation(deviations, 5)
+    return Check(dev, "Theorem 4.8 against the Euler-Lagrange equation by finite differences (d = 2, 3)",
+                 _verdict(dev, 1e-6))
+
+
+def check_totally_geodesic():
+    """The geodesic of the space of curves from polygonal data is the polygon geodesic.
+
+    Two comparisons: (1) the geodesic of subdivided data against the subdivided geodesic (any d),
+    and (2) in the plane, the polygon geodesic of Theorem 4.8 against the geodesic of the
+    Lipschitz curve in the whole space of curves, in closed form through the basic mapping
+    (Section 7), which shares no code with the polygon equation.  (1) alone would pass any
+    consistent equation built from per-edge terms.
+    """
+    t = np.linspace(0, 0.8, 5)
+
+    def deviations(rng, c):
+        u = 0.5 * pi_1(rng.normal(size=c.shape))
+        coarse, fine = shoot(c, u, t), shoot(examples.subdivide(c, 3), examples.subdivide(u, 3), t)
+        devs = [np.abs(fine.c - examples.subdivide(coarse.c, 3)).max()]
+        if c.shape[1] == 2:
+            devs.append(np.abs(planar.exact_planar_geodesic(c, u, t).c - coarse.c).max())
+        return devs
+
+    dev = _largest_deviation(deviations, 6)
+    return Check(dev, "polygon geodesic vs the subdivided one and vs the closed-form geodesic of the space "
+                      "of curves (max vertex distance)", _verdict(dev, 1e-8))
+
+
+def check_soliton():
+    def deviations(rng, c):
+        h = rng.normal(size=c.shape)
+        k, kt = solitons.random_trig_field(rng, c.shape[1], 4)
+        theta, alpha = solitons.point_masses(c, h)
+        value = solitons.pair_momentum(c, h, kt)
+        return (abs(value - (alpha * k(theta)).sum()) / (np.abs(alpha).sum() * np.abs(k(theta)).max()),)
+
+    dev = _largest_deviation(deviations, 7, ((6, 2), (9, 2)))
+    return Check(dev, "momentum paired with smooth test fields: quadrature vs point masses", _verdict(dev, 1e-11))
+
+
+def check_momentum_converse():
+    """Lemma 4.6, both directions: the momentum is a sum of point masses iff h is piecewise linear.
+
+    The momentum paired with a test field supported inside one edge (a bump vanishing at its
+    end points) is 0 for every piecewise linear h (point masses sit at the vertices) and, for a
+    smooth h that is not piecewise linear, equals the absolutely continuous part
+    ``-(1/L) int <h_thth, k> dtheta / |c_theta|`` (integration by parts): non-zero.
+    """
+    rng = np.random.default_rng(17)
+    c = random_polygon(rng, 7, 2)
+    n, L, ell = 7, curve_length(c), edge_lengths(c)
+    dtheta = 2 * np.pi / n
+    a = rng.normal(size=2)
+    bump = (lambda th: np.where((th > 0) & (th < dtheta), np.sin(np.pi * th / dtheta) ** 2, 0.0))
+    bump_theta = (lambda th: np.where((th > 0) & (th < dtheta), np.pi / dtheta * np.sin(2 * np.pi * th / dtheta), 0.0))
+    k_theta = (lambda th: bump_theta(th)[:, None] * a)
+    linear = abs(solitons.pair_momentum(c, rng.normal(size=c.shape), k_theta, order=20))
+    b = rng.normal(size=2)
+    smooth = solitons.pair_momentum(c, lambda th: 2 * np.cos(2 * th)[:, None] * b, k_theta, order=20)
+    nodes, weights = np.polynomial.legendre.leggauss(40)
+    th = 0.5 * dtheta * (nodes + 1)
+    expected = -(1 / L) * (dtheta / ell[0]) * 0.5 * dtheta * np.sum(weights * (-4 * np.sin(2 * th)) * bump(th)) * (a @ b)
+    dev = abs(smooth - expected) / abs(expected)
+    status = "holds" if linear < 1e-14 and dev < 1e-10 and abs(expected) > 1e-3 else "fails"
+    return Check(dev, f"momentum inside an edge: {linear:.1e} for a piecewise linear h; for h = sin(2 theta) b "
+                      f"it is {abs(expected):.2f}, matched to this relative error", status)
+
+
+def check_self_intersection():
+    t = np.linspace(0, 2 * np.pi, 401)
+    c, ct = examples.self_intersection(t)
+    residual = max(np.abs(-ci - geodesic_acceleration(ci, cti)).max() for ci, cti in zip(c, ct))
+    # The example's claim: the curve passes through itself, so the winding number about the origin
+    # is sgn(sin 2t) away from the multiples of pi/2, where the curve meets itself.
+    off = t[np.abs(np.sin(2 * t)) > 0.05]
+    winding_ok = all(winding_number(ci, [0.0, 0.0]) == np.sign(np.sin(2 * ti))
+                     for ti, ci in zip(off, examples.self_intersection(off)[0]))
+    meets = len(self_intersections(examples.self_intersection(np.pi / 2)[0])) > 0
+    return Check(float(residual), "closed form of Example 4.9 in the equation of Theorem 4.8 (max residual); "
+                                  "winding numbers sgn(sin 2t); self-intersection at pi/2",
+                 "holds" if residual <= 1e-12 and winding_ok and meets else "fails")
+
+
+
+
+def check_pseudo_inverse():
+    _, polys = _polygons(8)
+    dev = max(max(penrose_residuals(c).values()) for c in polys)
+    return Check(dev, "Penrose conditions, Euclidean and for the L^2(dtheta) product on P^1 (largest residual)",
+                 _verdict(dev, 1e-10))
+
+
+def check_extended_cometric():
+    rng, polys = _polygons(9)
+    dev, printed = 0.0, np.inf
+    for c in polys:
+        K = extended_cometric(c)
+        dev = max(dev, _rel(K, np.linalg.pinv(dense_momentum_matrix(c))))
+        alpha, beta = rng.normal(size=(2,) + c.shape)
+        truth = np.einsum("ij,ik,jk->", K, alpha, beta)
+        printed = min(printed, abs(np.einsum("ij,ik,jk->", K, alpha, alpha) - truth) / abs(truth))
+    return Check(printed, "relative error of the printed form sum K_ij <alpha^i, alpha^j> (pinv agrees to "
+                          f"{dev:.1e} with K_ij)", _erratum(printed, dev),
+                 "K_c(alpha, beta) = sum_ij K_ij(c) <alpha^i, beta^j>")
+
+
+
+
+def check_extended_cometric_steps():
+    _, polys = _polygons(10)
+    steps = [extended_cometric_steps(c) for c in polys]
+    dev = max(max(v for key, v in s.items() if key != "step 3 as printed") for s in steps)
+    printed = min(s["step 3 as printed"] for s in steps)
+    return Check(printed, f"relative error of Step 3 as printed (Steps 1, 2, 4 and corrected 3 hold to {dev:.1e})",
+                 _erratum(printed, dev, tol=1e-12), "Step 3 ends with lambda^1 sum_k k^2 ell^k - (kappa^1)^2")
+
+
+def check_hamiltonian_theorem():
+    rng = np.random.default_rng(11)
+    c0 = random_polygon(rng, 7, 2)
+    alpha0 = rng.normal(size=c0.shape) + 3.0
+    t = np.linspace(0, 0.8, 9)
+    ham = shoot_hamiltonian(c0, alpha0, t)
+    shifted = shoot_hamiltonian(c0, alpha0 + [1.0, -2.0], t)
+    geo = shoot(c0, velocity(c0, alpha0), t)
+    dev = max(np.abs(ham.c - geo.c).max(), np.abs(shifted.c - ham.c).max(), np.abs(ham.c.mean(axis=1)).max())
+    return Check(dev, "Hamilton's equations from a non-zero-sum alpha0 vs the geodesic, vs alpha0 + const, centroid",
+                 _verdict(dev, 1e-8))
+
+
+def check_conservation():
+    rng = np.random.default_rng(12)
+    c0 = random_polygon(rng, 9, 2)
+    u0 = 0.6 * pi_1(rng.normal(size=c0.shape))
+    g = shoot(c0, u0, np.linspace(0, 1.5, 31))
+    L = angular_momentum(g.c, g.u)[:, 0, 1]
+    S = scaling_momentum(g.c, g.u)
+    dev = max(np.ptp(g.energy) / g.energy[0], np.ptp(L) / np.abs(L).max(), np.ptp(S) / np.sqrt(g.energy[0]))
+    return Check(float(dev), "relative drift of energy, angular and scaling momentum along a geodesic",
+                 _verdict(dev, 1e-8))
+
+
+
+
+def check_landmark_cometric():
+    rng = np.random.default_rng(13)
+    q = random_polygon(rng, 8, 2)
+    dev = _rel(hamiltonian_hessian(q), np.kron(extended_cometric(q), np.eye(q.shape[1])))
+    return Check(dev, "Hessian of H in alpha vs K(q) kron I_d (relative)", _verdict(dev, 1e-12))
+
+
+def check_interpretation():
+    theta = np.linspace(0, 2 * np.pi, 4000, endpoint=False)
+    a = examples.equilateral_polygon(examples.peanut(theta, 0.0), 24, edge_length=0.5)
+    b = examples.equilateral_polygon(examples.peanut(theta, 0.85), 24, edge_length=0.5)
+    h1 = _rel(extended_cometric(a), extended_cometric(b))
+    gauss = float(np.abs(gaussian_kernel(a) - gaussian_kernel(b)).max())
+    # The weights compared must be the H^1 cometric: any function of the edge lengths alone
+    # would agree for a and b, so they are also checked against pinv of the metric's matrix.
+    cometric_dev = max(_rel(extended_cometric(x), np.linalg.pinv(dense_momentum_matrix(x))) for x in (a, b))
+    status = "holds" if h1 < 1e-10 and gauss > 0.5 and cometric_dev < 1e-9 else "fails"
+    return Check(h1, f"H^1 weights of two landmarks with equal edge lengths differ by (relative); Gaussian by {gauss:.2f}",
+                 status)
+
+
+def check_basic_mapping():
+    rng = np.random.default_rng(14)
+    c = random_polygon(rng, 11, 2)
+    c = c / curve_length(c)
+    h = pi_1(rng.normal(size=c.shape))
+    w, dw = planar.lift(c), planar.lift_velocity(c, h)
+    dtheta = 2 * np.pi / len(c)
+    x2, dx2 = dtheta * np.sum(np.abs(w) ** 2), dtheta * np.sum(np.abs(dw) ** 2)
+    G = metric(c, h, h)
+    corrected = abs(G - 4 * dx2 / x2) / G
+    return Check(abs(G - dx2) / G, f"relative gap between G and the claimed isometric G^S at length 1 "
+                                   f"(corrected form holds to {corrected:.1e})", _erratum(abs(G - dx2) / G, corrected),
+                 "G = 4|dx|^2/|x|^2 with length = |x|^2/2; without 1/length: int <D_s h, D_s h> ds = 2|dx|^2")
+
+
+def check_unit_length_remark():
+    rng = np.random.default_rng(15)
+    c0 = random_polygon(rng, 8, 2)
+    c0 = c0 / curve_length(c0)
+    u0 = pi_1(rng.normal(size=c0.shape))
+    u0 = u0 - metric(c0, c0, u0) / metric(c0, c0, c0) * c0          # tangent to unit length
+    u0 = u0 / np.sqrt(metric(c0, u0, u0))                             # unit speed: length 1 + t^2/4 without 1/length
+    t = np.linspace(0, 1.5, 16)
+    g = shoot(c0, u0, t)
+    drift_G = float(np.abs([curve_length(c) - 1 for c in g.c]).max())
+    _, cu = unscaled.unscaled_shoot(c0, u0, t)
+    lengths = np.array([curve_length(c) for c in cu])
+    growth = float(np.abs(lengths - 1).max())
+    # Without 1/length, from unit speed: length = 1 + t^2/4 exactly (the errata chapter derives it).
+    law = float(np.abs(lengths - (1 + t**2 / 4)).max())
+    # As printed ("not totally geodesic") it fails for G: the length stays 1; it holds for the unscaled metric.
+    status = "holds after correction" if drift_G < 1e-8 and growth > 1e-2 and law < 1e-8 else "fails"
+    return Check(drift_G, f"length drift under G (without 1/length the length changes by {growth:.4f} at t = 1.5)", status,
+                 "for G the unit-length curves are totally geodesic; not for the metric without 1/length")
+
+
+def smooth_geodesic_residual(t0=0.4, delta=0.05, m=512):
+    """Relative residual of Theorem 2.8 along the exact geodesic of the bean (closed form of Section 7).
+
+    ``c_t`` and ``c_tt`` by 8th-order central differences in time of the closed form; the right-hand
+    side by :func:`curvelib.smooth.smooth_geodesic_acceleration` (spectral in theta).
+    """
+    j = np.arange(-4, 5)
+    c = planar.exact_smooth_geodesic(examples.bean, examples.bean_velocity, np.r_[0.0, t0 + delta * j], m=m).c[1:]
+    first = np.array([1 / 280, -4 / 105, 1 / 5, -4 / 5, 0, 4 / 5, -1 / 5, 4 / 105, -1 / 280])
+    second = np.array([-1 / 560, 8 / 315, -1 / 5, 8 / 5, -205 / 72, 8 / 5, -1 / 5, 8 / 315, -1 / 560])
+    c_t, c_tt = np.tensordot(first, c, 1) / delta, np.tensordot(second, c, 1) / delta**2
+    return float(np.abs(smooth_geodesic_acceleration(c[4], c_t) - c_tt).max() / np.abs(c_tt).max())
+
+
+def check_smooth_geodesic_equation():
+    res = smooth_geodesic_residual()
+    return Check(res, "relative residual of the geodesic equation of smooth curves along the exact geodesic "
+                      "of the basic mapping (bean, m = 512)", _verdict(res, 1e-9))
+
+
+def check_corollary_basic():
+    """Corollary 7.2: (i) projected S-geodesics vs G-geodesics; (ii) G = 2 G^S on the Stiefel manifold.
+
+    (i) The geodesic of the flat metric G^S on S from the lift of (c0, u0) projects to the geodesic of
+    the metric without 1/length (``exact_planar_geodesic(scale_invariant=False)``, checked against its
+    ODE), not to the G-geodesic: the figure is their largest vertex distance over t in [0, 1.5],
+    relative to the size of the curve.  (ii) At unit length, G / G^S = 2 for tangent vectors of St.
+    """
+    rng = np.random.default_rng(19)
+    c0 = random_polygon(rng, 9, 2)
+    c0 = c0 / curve_length(c0)
+    u0 = 0.1 * pi_1(rng.normal(size=c0.shape))
+    t = np.linspace(0, 1.5, 16)
+    flat = planar.exact_planar_geodesic(c0, u0, t, scale_invariant=False).c
+    apart = float(np.abs(flat - shoot(c0, u0, t).c).max() / np.abs(c0).max())
+    _, ode = unscaled.unscaled_shoot(c0, u0, t)
+    unscaled_dev = float(np.abs(flat - ode).max() / np.abs(c0).max())
+    h = u0 - metric(c0, c0, u0) / metric(c0, c0, c0) * c0            # tangent to unit length
+    dw = planar.lift_velocity(c0, h)
+    ratio = metric(c0, h, h) / (2 * np.pi / len(c0) * np.sum(np.abs(dw) ** 2))
+    status = "holds after correction" if apart > 1e-2 and unscaled_dev < 1e-8 and abs(ratio - 2) < 1e-10 else "fails"
+    return Check(apart, f"(i) projected S-geodesic vs G-geodesic, relative distance (vs the geodesic without "
+                        f"1/length: {unscaled_dev:.1e}); (ii) G / G^S on St = {ratio:.12f}", status,
+                 "(i) holds for the metric without 1/length, not for G; (ii) Phi is a homothety with G = 2 G^S")
+
+
+def check_convergence_remark():
+    study = convergence.convergence_study(examples.bean, examples.bean_velocity, 2 ** np.arange(4, 10), 0.5)
+    rate, vertex = study.rates["error_T"], study.rates["vertex_error"]
+    # The W^{1,inf} order 1 alone is delivered by the interpolation error; the vertices converge at
+    # order 2 only if the polygon geodesics approximate the true geodesic (a wrong equation stalls them).
+    ok = rate >= 0.9 and 1.8 <= vertex <= 2.2
+    return Check(rate, f"observed W^{{1,inf}} order of convergence (bean, n = 16..512); vertices: order {vertex:.2f}",
+                 "holds" if ok else "fails")
+
+
+def check_fig_selfintersection():
+    t = np.linspace(0, 2 * np.pi, 201)
+    c0, u0 = examples.self_intersection(0.0)
+    err = float(np.abs(shoot(c0, u0, t).c - examples.self_intersection(t)[0]).max())
+    return Check(err, "shot 4-point geodesic vs the closed form over a period (max vertex error)",
+                 "reproduced figure" if err < 1e-8 else "fails")
+
+
+def check_fig_selfintersection4():
+    t = np.linspace(0, 2 * np.pi, 201)
+    c8, u8 = examples.self_intersection_8()
+    err = float(np.abs(shoot(c8, u8, t).c - examples.subdivide(examples.self_intersection(np.pi / 4 + t)[0], 2)).max())
+    return Check(err, "8-point geodesic vs the subdivided closed form (max vertex error)",
+                 "reproduced figure" if err < 1e-8 else "fails")
+
+
+def check_fig_kernels3():
+    theta = np.linspace(0, 2 * np.pi, 8000, endpoint=False)
+    q = examples.equilateral_polygon(examples.peanut(theta, 0.85), 40, edge_length=0.3)
+    i, j, _ = close_far_pair(q)
+    weight = float(gaussian_kernel(q)[i, j])
+    # The Gaussian weight, exp(-|q_i - q_j|^2 / (2 sigma^2)) for sigma = 1, recomputed from the
+    # distance; the H^1 weight of the pair is the cometric (pinv of the metric's matrix).
+    gauss_ok = abs(weight - np.exp(-np.sum((q[i] - q[j]) ** 2) / 2)) < 1e-14
+    h1_ok = _rel(extended_cometric(q), np.linalg.pinv(dense_momentum_matrix(q))) < 1e-9
+    return Check(weight, "Gaussian weight of the two marked points (close in space, far along the curve)",
+                 "reproduced figure" if weight > 0.9 and gauss_ok and h1_ok else "fails")
+
+
+def lddmm_gap(t_end=2 * np.pi, samples=361):
+    """Smallest LDDMM landmark distance from the Figure 2 data on ``[0, t_end]`` and the Hamiltonian drift."""
+    q0, v0 = examples.self_intersection_8()
+    t = np.linspace(0, t_end, samples)
+    geo = lddmm_shoot(q0, momentum_from_velocity(q0, v0), t)
+    return t, min_pairwise_distance(geo.q), float(np.ptp(geo.hamiltonian) / geo.hamiltonian[0]), geo.status
+
+
+def check_fig_lddmm1():
+    """Figure 4: the H^1 vertices meet at pi/4, the LDDMM landmarks stay apart on every finite window.
+
+    What is observed (and what the check asserts): on [0, 2 pi] the smallest distance is positive at
+    every sample, and it keeps falling, roughly exponentially (1.3e-2 at pi, 1.5e-4 at 2 pi): it is
+    not bounded away from zero by a constant on long windows.  LDDMM landmarks cannot meet in
+    finite time, since the flow is a diffeomorphism; the solver's work grows as they approach
+    (85 000 evaluations to 2 pi, 2 million to 2.5 pi), which bounds the window.
+    """
+    t, gap, drift, status = lddmm_gap()
+    h1 = float(min_pairwise_distance(shoot(*examples.self_intersection_8(), np.linspace(0, np.pi, 181)).c).min())
+    ok = status == "completed" and gap.min() > 0 and drift < 1e-6 and h1 < 1e-8
+    at_pi = float(gap[np.searchsorted(t, np.pi)])
+    return Check(at_pi, f"smallest LDDMM landmark distance at t = pi (over [0, 2 pi]: {gap.min():.1e} > 0, "
+                        f"Hamiltonian drift {drift:.0e}); H^1 vertices meet: {h1:.1e}",
+                 "reproduced figure" if ok else "fails")
+
+
+
+
+#: The checks by name, as the ledger's data (``book/ledger.yml``) refers to them.
+CHECKS = {name[len("check_"):]: fn for name, fn in sorted(globals().items())
+          if name.startswith("check_") and callable(fn)}

@@ -1,0 +1,210 @@
+r"""A mutant suite: plausible bugs, each applied to a temporary copy of curvelib, never to the tree.
+
+Every :class:`Mutant` replaces one exact piece of source (which must occur exactly once, so
+that a mutant whose target has moved fails loudly instead of silently testing nothing) in a
+copy of the package under a temporary directory.  For each mutant, in a fresh interpreter
+whose ``sys.path`` puts the copy first, :func:`run_mutants` runs
+
+- the verification ledger (every row's check; a row *kills* the mutant when its status is not
+  the expected one, or when its check raises), and
+- the tests that the ledger cites (``pytest`` on their ids; a failing test kills the mutant).
+
+A mutant that survives both is a hole in the verification: ``python -m curvelib.verification
+--mutants`` exits 1.  So does a ledger row that lists a mutant of its own statement
+(``mutants:`` in ``book/ledger.yml``) that its check does not catch.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+
+__all__ = ["Mutant", "MUTANTS", "KillMatrix", "apply_mutant", "run_mutants"]
+
+PACKAGE = Path(__file__).resolve().parents[1]
+
+
+@dataclass(frozen=True)
+class Mutant:
+    """One plausible bug: in ``path`` (relative to the package), ``old`` becomes ``new``."""
+
+    name: str
+    description: str
+    path: str
+    old: str
+    new: str
+
+
+MUTANTS = [
+    # Theorem 4.8, term by term (curvelib/geodesic.py: the kernel inside shoot and geodesic_acceleration)
+    Mutant("thm48-Gcu-term", "coefficient 1.1 on G(c, c_t) c_t in Theorem 4.8", "geodesic.py",
+           "np.multiply(u[k], g_cu, out=tmp)", "np.multiply(u[k], 1.1 * g_cu, out=tmp)"),
+    Mutant("thm48-Guu-term", "coefficient 0.55 instead of 1/2 on G(c_t, c_t) c in Theorem 4.8", "geodesic.py",
+           "np.multiply(c[k], 0.5 * g_uu, out=tmp)", "np.multiply(c[k], 0.55 * g_uu, out=tmp)"),
+    Mutant("thm48-edu-term", "coefficient 0.9 on <e, du> du / ell^3 in Theorem 4.8", "geodesic.py",
+           "        ed *= inv\n", "        ed *= 0.9 * inv\n"),
+    Mutant("thm48-du2-term", "coefficient 0.45 instead of 1/2 on |du|^2 e / ell^3 in Theorem 4.8", "geodesic.py",
+           "dd *= -0.5", "dd *= -0.45"),
+    Mutant("thm48-no-pi0", "pi_0 dropped before D_s^-1 in Theorem 4.8", "geodesic.py",
+           "np.multiply(ell, m.sum() / length, out=tmp)", "np.multiply(ell, 0.0 * m.sum() / length, out=tmp)"),
+    Mutant("thm48-Ds^-1-off-by-one", "D_s^-1 sums edges j <= i instead of j < i in Theorem 4.8", "geodesic.py",
+           "np.cumsum(m[:-1], out=row[1:])", "np.cumsum(m[1:], out=row[1:])"),
+    Mutant("thm48-1/length", "G(c, u) without its 1/length factor in Theorem 4.8", "geodesic.py",
+           "g_cu = np.dot(ed, inv) / length", "g_cu = np.dot(ed, inv)"),
+    Mutant("acceleration-x1.05", "the whole acceleration scaled by 1.05", "geodesic.py",
+           "        return acc, ell\n", "        acc *= 1.05\n        return acc, ell\n"),
+    Mutant("acceleration-x1.03", "the whole acceleration scaled by 1.03 (3 %)", "geodesic.py",
+           "        return acc, ell\n", "        acc *= 1.03\n        return acc, ell\n"),
+    # Sections 2-3: operators, metric, cometric
+    Mutant("metric-1/length", "the metric G without its 1/length factor", "metric.py",
+           'kern.edges(k), 1.0 / ell) / ell.sum())', 'kern.edges(k), 1.0 / ell))'),
+    Mutant("momentum-1/length", "the momentum of Theorem 3.5 without its 1/length factor", "metric.py",
+           "return kern.d_s_adjoint(ell, kern.edges(h)) / ell.sum()", "return kern.d_s_adjoint(ell, kern.edges(h))"),
+    Mutant("Ds^-1-off-by-one", "D_s^-1 of Lemma 3.4 sums j <= i instead of j < i", "_kernels.py",
+           "np.cumsum(x[:-1], axis=0, out=out[1:])", "np.cumsum(x[1:], axis=0, out=out[1:])"),
+    Mutant("Ds*-wrong-neighbour", "D_s^* of Lemma 3.4 takes edge i+1 instead of i-1", "_kernels.py",
+           "return np.roll(b, 1, axis=0) - b", "return np.roll(b, -1, axis=0) - b"),
+    Mutant("pi0-arithmetic-mean", "pi_0 of Lemma 3.4 removes the mean in dtheta, not in ds", "_kernels.py",
+           "return k - (ell @ k) / ell.sum()", "return k - k.mean(axis=0)"),
+    Mutant("lemma54-printed-pairing", "the cometric pairs alpha with alpha (the pairing printed in Lemma 5.4)",
+           "metric.py", "b = kern.d_s_adjoint_inverse_over_ds(ell, beta)",
+           "b = kern.d_s_adjoint_inverse_over_ds(ell, alpha)"),
+    Mutant("lemma54-kappa-term", "coefficient 1.01 on the (lambda^1 / n)(kappa^i + kappa^j) term of Lemma 5.4",
+           "metric.py", "K -= (lam1 / n) * (kap[:, None] + kap[None, :])",
+           "K -= 1.01 * (lam1 / n) * (kap[:, None] + kap[None, :])"),
+    Mutant("lemma54-constant-term", "the -(kappa^1)^2 / n^2 term of Lemma 5.4 dropped", "metric.py",
+           "K += -(kap1**2) / n**2 + lam1", "K += lam1"),
+    Mutant("velocity-keeps-mean", "the extended cometric does not remove the mean of alpha (iota_1^*)", "_kernels.py",
+           "    A -= (A.sum(axis=1) / n)[:, None]          # iota_1^*: remove the mean\n", ""),
+    Mutant("lemma54-step3-lambda", "Step 3 of the proof of Lemma 5.4 with lambda^k as printed", "verification/dense.py",
+           '"step 3": abs(W.sum() - (lam[0] * np.sum(k**2 * ell)',
+           '"step 3": abs(W.sum() - (lam[0] * np.sum(k**2 * lam)'),
+    # Section 5: the Hamiltonian
+    Mutant("hamiltonian-gradient-factor", "factor 1 instead of 1/2 in dH/dell of the Hamiltonian gradient",
+           "hamiltonian.py", "dH_dell = 0.5 * (s2 +", "dH_dell = 1.0 * (s2 +"),
+    # Section 7: the basic mapping
+    Mutant("lift-velocity-factor-2", "the lifted velocity h_theta / w off by a factor 2", "planar.py",
+           "(len(c) / (2 * np.pi)) / w", "(len(c) / np.pi) / w"),
+    Mutant("radial-rate-x2", "d/dt log r of the cone geodesic twice too fast", "planar.py",
+           "rho = ip(x0, dx0) / r0**2", "rho = 2 * ip(x0, dx0) / r0**2"),
+    Mutant("basic-mapping-factor", "Phi integrates w^2 instead of w^2 / 2", "planar.py",
+           "np.cumsum((np.pi / n) * w[..., :-1] ** 2", "np.cumsum((2 * np.pi / n) * w[..., :-1] ** 2"),
+    Mutant("unscaled-energy-term", "coefficient 0.45 instead of 1/2 in the geodesic equation without 1/length",
+           "unscaled.py", '(-0.5 * np.einsum("ij,ij->i", du, du) / ell2)', '(-0.45 * np.einsum("ij,ij->i", du, du) / ell2)'),
+    # Theorem 2.8 for smooth curves
+    Mutant("thm28-Dsu2-term", "coefficient 0.45 instead of 1/2 on |D_s c_t|^2 D_s c in Theorem 2.8", "smooth.py",
+           "- 0.5 * np.einsum(\"ij,ij->i\", ds_u, ds_u)[:, None] * ds_c", "- 0.45 * np.einsum(\"ij,ij->i\", ds_u, ds_u)[:, None] * ds_c"),
+    # Section 6: landmarks
+    Mutant("lddmm-gradient-sign", "the momentum equation of LDDMM with the wrong sign", "lddmm.py",
+           "dp = W.sum(axis=1)[:, None] * q - W @ q", "dp = W @ q - W.sum(axis=1)[:, None] * q"),
+    Mutant("kernel-width", "Gaussian kernel exp(-|x|^2 / sigma^2) instead of exp(-|x|^2 / (2 sigma^2))", "lddmm.py",
+           "axis=-1) / (2 * sigma**2))", "axis=-1) / sigma**2)"),
+    # Examples, topology, solitons
+    Mutant("winding-orientation", "winding number with the opposite orientation", "topology.py",
+           "return int(np.rint(np.arctan2(cross, dot).sum() / (2 * np.pi)))",
+           "return int(np.rint(-np.arctan2(cross, dot).sum() / (2 * np.pi)))"),
+    Mutant("subdivision-thirds", "subdivision puts the new vertices at 0.9 of the regular spacing", "examples.py",
+           "s = np.arange(k) / k", "s = 0.9 * np.arange(k) / k"),
+    Mutant("pair-momentum-dtheta", "the momentum pairing forgets Delta theta / ell (uses 1 / ell)", "solitons.py",
+           "return float(np.sum(integral * dtheta / ell) / ell.sum())", "return float(np.sum(integral / ell) / ell.sum())"),
+]
+
+
+def apply_mutant(mutant: Mutant, dest: Path) -> Path:
+    """Copy the package to ``dest/curvelib`` and apply ``mutant``; returns the copy's root ``dest``."""
+    target = Path(dest) / "curvelib"
+    shutil.copytree(PACKAGE, target, ignore=shutil.ignore_patterns("__pycache__"))
+    path = target / mutant.path
+    source = path.read_text()
+    count = source.count(mutant.old)
+    if count != 1:
+        raise RuntimeError(f"mutant {mutant.name}: its target occurs {count} times in {mutant.path} "
+                           "(exactly once expected): update the mutant to the current source")
+    path.write_text(source.replace(mutant.old, mutant.new))
+    return Path(dest)
+
+
+@dataclass
+class KillMatrix:
+    """Outcome of :func:`run_mutants`: for each mutant, the ledger rows and the cited tests that killed it."""
+
+    rows: list                      # row keys in ledger order
+    by_ledger: dict = field(default_factory=dict)   # mutant -> list of row keys whose status changed
+    by_tests: dict = field(default_factory=dict)    # mutant -> list of failing test ids
+    errors: dict = field(default_factory=dict)      # mutant -> message if the run itself broke
+
+    def survivors(self) -> list:
+        return [m.name for m in MUTANTS if not self.by_ledger.get(m.name) and not self.by_tests.get(m.name)]
+
+    def to_json(self) -> str:
+        return json.dumps({"rows": self.rows, "by_ledger": self.by_ledger, "by_tests": self.by_tests,
+                           "errors": self.errors,
+                           "mutants": [{"name": m.name, "description": m.description, "path": m.path}
+                                       for m in MUTANTS]}, indent=1)
+
+
+_LEDGER_RUNNER = """
+import json, sys
+from curvelib.verification.ledger import load_ledger, run_ledger
+ledger = load_ledger(sys.argv[1])
+run_ledger(ledger.entries, catch=True)
+print(json.dumps({e.key: e.result.status for e in ledger.entries}))
+"""
+
+
+def _environment(root: Path) -> dict:
+    env = dict(os.environ)
+    env["PYTHONPATH"] = str(root) + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
+    env["MPLBACKEND"] = "Agg"
+    env["PYTHONDONTWRITEBYTECODE"] = "1"
+    return env
+
+
+def _run_one(mutant: Mutant, ledger_path: Path, expected: dict, test_ids: list, repo: Path):
+    with tempfile.TemporaryDirectory(prefix="curvelib-mutant-") as tmp:
+        root = apply_mutant(mutant, Path(tmp))
+        env = _environment(root)
+        # cwd = the copy's root: `python -c` puts the cwd first on sys.path, so the copy wins.
+        run = subprocess.run([sys.executable, "-c", _LEDGER_RUNNER, str(ledger_path)], cwd=root, env=env,
+                             capture_output=True, text=True, timeout=600)
+        if run.returncode != 0:
+            return mutant.name, None, None, f"ledger run failed: {run.stderr.strip().splitlines()[-1:]}"
+        statuses = json.loads(run.stdout.strip().splitlines()[-1])
+        killed_rows = [key for key, status in statuses.items() if status != expected[key]]
+        failing = []
+        if test_ids:
+            cmd = [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-o", "addopts=",
+                   "--rootdir", str(repo), "-c", str(repo / "pyproject.toml"), *[str(repo / t) for t in test_ids]]
+            tests = subprocess.run(cmd, cwd=root, env=env, capture_output=True, text=True, timeout=900)
+            failing = sorted({line.split()[1].split(" - ")[0].replace(str(repo) + os.sep, "")
+                              for line in tests.stdout.splitlines() if line.startswith(("FAILED ", "ERROR "))})
+            if tests.returncode not in (0, 1):
+                return mutant.name, killed_rows, failing, f"pytest exited {tests.returncode}: {tests.stdout[-400:]}"
+        return mutant.name, killed_rows, failing, None
+
+
+def run_mutants(ledger, ledger_path, *, tests=True, workers=2, mutants=None) -> KillMatrix:
+    """Run every mutant against the ledger (and the tests it cites); returns the kill matrix.
+
+    ``ledger`` is the loaded :class:`~curvelib.verification.ledger.Ledger` (its rows' expected
+    statuses are the reference), ``ledger_path`` its file.  ``workers`` mutants run at once.
+    """
+    repo = Path(ledger_path).resolve().parents[1]
+    expected = {e.key: e.expect for e in ledger.entries}
+    test_ids = sorted({t for e in ledger.entries for t in e.tests}) if tests else []
+    matrix = KillMatrix(rows=[e.key for e in ledger.entries])
+    chosen = MUTANTS if mutants is None else [m for m in MUTANTS if m.name in mutants]
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        for name, rows, failing, error in pool.map(
+                lambda m: _run_one(m, Path(ledger_path).resolve(), expected, test_ids, repo), chosen):
+            matrix.by_ledger[name], matrix.by_tests[name] = rows or [], failing or []
+            if error:
+                matrix.errors[name] = error
+    return matrix
