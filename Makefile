@@ -1,5 +1,7 @@
 # The project's two commands:  make book  (render the book)  and  make test  (run every test).
 # Both create .venv and install the pinned dependencies (constraints.txt) on first use.
+# The fast loop while developing:  make check  (unit tests, doctests and the ledger, under a minute)
+# and  make lint.
 PYTHON   ?= python3
 VENV     ?= .venv
 BIN      := $(VENV)/bin
@@ -7,12 +9,24 @@ STAMP    := $(VENV)/.installed
 CHROMIUM ?= /usr/bin/chromium
 PORT     ?= 8000
 
-.PHONY: help book test browser serve lab bench clean
+.PHONY: help book test check lint verify browser serve lab bench clean
+
+# A target whose recipe fails leaves no file behind (the verification results below).
+.DELETE_ON_ERROR:
+
+# The ledger and the mutant suite, run once for the sources they depend on: the book's ledger
+# page reads the results (it checks their digest), and `make test` needs them to pass.
+VERIFY   := _build/verification.json
+SOURCES  := $(shell find curvelib -name '*.py') book/ledger.yml
 
 help:
 	@echo "make book   build the book into _build/html (executes every notebook)"
-	@echo "make test   build the book, then run every test: unit and property tests, every notebook"
-	@echo "            (nbval), the rendered pages in headless Chromium, live widgets in JupyterLab"
+	@echo "make test   build the book, then run every test: unit and property tests, doctests, the ledger"
+	@echo "            and its mutant suite, every notebook (nbval), the rendered pages in headless"
+	@echo "            Chromium, live widgets in JupyterLab"
+	@echo "make check  unit tests, doctests and the ledger (under a minute)"
+	@echo "make lint   ruff"
+	@echo "make verify the ledger and the mutant suite (python -m curvelib.verification --mutants)"
 	@echo "make serve  serve _build/html on http://127.0.0.1:$(PORT)"
 	@echo "make lab    open the notebooks in JupyterLab"
 	@echo "make bench  print the benchmark table"
@@ -23,7 +37,13 @@ $(STAMP): pyproject.toml constraints.txt
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check -c constraints.txt -e ".[book,test]"
 	@touch $(STAMP)
 
-book: $(STAMP)
+$(VERIFY): $(STAMP) $(SOURCES)
+	@mkdir -p _build
+	MPLBACKEND=Agg $(BIN)/python -m curvelib.verification --mutants --json $@
+
+verify: $(VERIFY)
+
+book: $(STAMP) $(VERIFY)
 	MPLBACKEND=Agg $(BIN)/jupyter-book build . --all --warningiserror --keep-going
 	@echo "The book is in $(CURDIR)/_build/html: open $(CURDIR)/_build/html/index.html, or run 'make serve'"
 
@@ -37,8 +57,15 @@ browser:
 	    || echo "could not install chromium: the browser tests will be skipped"; \
 	else echo "no browser at $(CHROMIUM) and no way to install one: the browser tests will be skipped"; fi
 
-test: $(STAMP) book browser
+test: $(STAMP) $(VERIFY) book browser
 	CHROMIUM=$(CHROMIUM) MPLBACKEND=Agg $(BIN)/python -m pytest
+
+check: $(STAMP)
+	MPLBACKEND=Agg $(BIN)/python -m pytest tests curvelib --ignore=tests/browser -q
+	MPLBACKEND=Agg $(BIN)/python -m curvelib.verification
+
+lint: $(STAMP)
+	$(BIN)/ruff check .
 
 serve:
 	@test -f _build/html/index.html || { echo "no book yet: run 'make book' first"; exit 1; }

@@ -19,6 +19,7 @@ dependencies:
   - pyyaml=6.0.4
   - packaging=26.4
   - jupyterlab=4.6.7
+  - ruff=0.17.7
   - pip:
       - django-static-mathjax==3.2.2.1   # not on conda-forge; MathJax served offline by the book
       - playwright==1.66.0               # browser tests (use the system Chromium)

@@ -32,28 +32,78 @@ def check_tolerances(rtol, atol) -> None:
         raise ValueError(f"rtol and atol must be finite and > 0, got rtol={rtol}, atol={atol}")
 
 
-def integrate(rhs, t, y0, *, rtol, atol, method, edge_lengths=None, collapse_tol=1e-8, **options) -> Integration:
+#: Default budget of right-hand-side evaluations of one integration (about 10 s for small n here;
+#: the book's geodesics need at most about 10^4, the LDDMM geodesic of Figure 4 to 2 pi 8.5 x 10^4).
+MAX_NFEV = 100_000
+
+#: The options of :func:`scipy.integrate.solve_ivp` that the shooting functions pass on.
+SOLVER_OPTIONS = frozenset({"max_step", "first_step"})
+
+
+def check_solver_options(options: dict, where: str) -> None:
+    """Raise a ``TypeError`` for keywords that ``solve_ivp`` would otherwise ignore with a warning."""
+    unknown = sorted(set(options) - SOLVER_OPTIONS)
+    if unknown:
+        raise TypeError(f"{where}() got unexpected keyword argument(s) {', '.join(map(repr, unknown))}; "
+                        f"the solver options it passes on are {sorted(SOLVER_OPTIONS)}")
+
+
+def check_max_nfev(max_nfev) -> int:
+    if isinstance(max_nfev, bool) or not isinstance(max_nfev, (int, np.integer)) or max_nfev < 1:
+        raise ValueError(f"max_nfev must be a positive integer, got {max_nfev!r}")
+    return int(max_nfev)
+
+
+def integrate(rhs, t, y0, *, rtol, atol, method, edge_lengths=None, collapse_tol=1e-8, max_nfev=MAX_NFEV,
+              **options) -> Integration:
     """Integrate ``y' = rhs(t, y)`` from ``y0`` at ``t[0]`` and sample it at the times ``t``.
 
     ``edge_lengths(y) -> (n,)``, if given, defines the terminal event "the shortest edge falls
-    below ``collapse_tol`` times the length" (the curve leaves the immersions).
+    below ``collapse_tol`` times the length" (the curve leaves the immersions).  After
+    ``max_nfev`` evaluations of ``rhs`` the integration stops (status ``"solver_failure"``) at
+    the time the solver had reached, with the states before it: a budget on the work, so that a
+    solution that needs astronomically many steps returns instead of running for hours.
     """
+    max_nfev = check_max_nfev(max_nfev)
     if t.size == 1:
         return Integration(t, y0[None, :], "completed", "only the initial time was requested", float(t[0]), 0, None)
-    events = None
+    # The budget as a terminal event: rhs records the time at which the budget ran out; the event
+    # t_limit - t then changes sign within the current step, and solve_ivp stops there.
+    budget = {"calls": 0, "t_limit": np.inf}
+
+    def counted_rhs(tk, y):
+        budget["calls"] += 1
+        if budget["calls"] >= max_nfev and budget["t_limit"] == np.inf:
+            budget["t_limit"] = tk
+        return rhs(tk, y)
+
+    def out_of_budget(tk, _y):
+        return budget["t_limit"] - tk
+
+    out_of_budget.terminal, out_of_budget.direction = True, -1
+    events = [out_of_budget]
     if edge_lengths is not None:
-        def events(_t, y):
+        def collapse(_t, y):
             ell = edge_lengths(y)
             return ell.min() / ell.sum() - collapse_tol
 
-        events.terminal, events.direction = True, -1
-    sol = solve_ivp(rhs, (t[0], t[-1]), y0, method=method, t_eval=t, rtol=rtol, atol=atol, events=events, **options)
+        collapse.terminal, collapse.direction = True, -1
+        events.append(collapse)
+    sol = solve_ivp(counted_rhs, (t[0], t[-1]), y0, method=method, t_eval=t, rtol=rtol, atol=atol, events=events,
+                    **options)
     ts, ys = np.asarray(sol.t), sol.y.T
-    if sol.status == 1:
-        t_stop = float(sol.t_events[0][0])
+    if sol.status == 1 and len(sol.t_events) > 1 and sol.t_events[1].size:
+        t_stop = float(sol.t_events[1][0])
         status = "edge_collapse"
         message = (f"an edge collapsed at t = {t_stop:.6g} (shortest edge < {collapse_tol:g} x length): "
                    "the curve leaves the immersions")
+    elif sol.status == 1:
+        t_stop = float(sol.t_events[0][0])
+        status = "solver_failure"
+        message = (f"stopped at t = {t_stop:.6g} of [{float(t[0]):.6g}, {float(t[-1]):.6g}] after {max_nfev} "
+                   "right-hand-side evaluations (max_nfev): the solution needs more steps than the budget "
+                   "allows (a velocity that is large for the time span, or a near-collision). Request a shorter "
+                   "time span, or raise max_nfev.")
     elif sol.status == 0:
         status, message, t_stop = "completed", "all requested times reached", float(ts[-1])
     else:

@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["as_real_array", "check_finite", "check_sum_zero", "as_polygon", "as_vertex_field", "as_times", "as_positive_scalar", "check_edge_lengths"]
+__all__ = ["as_real_array", "check_finite", "check_sum_zero", "as_polygon", "as_vertex_field", "as_times",
+           "as_positive_scalar", "check_edge_lengths"]
 
 
 def as_real_array(value, name: str) -> np.ndarray:
@@ -50,8 +51,10 @@ def as_polygon(c, name: str = "c", check_edges: bool = True) -> np.ndarray:
         raise ValueError(f"{name} must have dimension d >= 2, got d = {d}")
     check_finite(arr, name)
     if check_edges:
-        edges = np.roll(arr, -1, axis=0) - arr
-        check_edge_lengths(np.sqrt(np.einsum("ij,ij->i", edges, edges)), float(np.max(np.abs(arr))), name)
+        # relative to the magnitude, so that tiny and huge polygons neither underflow nor overflow
+        scale = float(np.max(np.abs(arr)))
+        edges = (np.roll(arr, -1, axis=0) - arr) / (scale if scale > 0 else 1.0)
+        check_edge_lengths(np.sqrt(np.einsum("ij,ij->i", edges, edges)), 1.0, name)
     return arr
 
 

@@ -167,7 +167,10 @@ def bean(theta):
 
 
 def bean_velocity(theta):
-    r"""A smooth velocity :math:`(0.5\sin 3\theta + 0.3\cos\theta,\ -0.6\cos 2\theta + 0.2\sin\theta)` that changes the bean a lot by t = 1."""
+    r"""A smooth velocity that changes the bean a lot by t = 1.
+
+    :math:`(0.5\sin 3\theta + 0.3\cos\theta,\ -0.6\cos 2\theta + 0.2\sin\theta)`.
+    """
     theta = as_real_array(theta, "theta")
     return np.stack([0.5 * np.sin(3 * theta) + 0.3 * np.cos(theta), -0.6 * np.cos(2 * theta) + 0.2 * np.sin(theta)], -1)
 

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _kernels as kern
-from ._integrate import check_tolerances, integrate
+from ._integrate import MAX_NFEV, check_solver_options, check_tolerances, integrate
 from ._validation import as_polygon, as_times, as_vertex_field, check_edge_lengths
 from .conservation import energy
 
@@ -198,8 +198,13 @@ class GeodesicResult:
         return self.status == "completed"
 
 
+def _power_of_two(x: float) -> float:
+    """The power of two nearest below ``x > 0``: dividing by it is exact in floating point."""
+    return float(np.ldexp(1.0, int(np.frexp(x)[1]) - 1))
+
+
 def shoot(c0, u0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = "DOP853",
-          collapse_tol: float = 1e-8, **solver_options) -> GeodesicResult:
+          collapse_tol: float = 1e-8, max_nfev: int = MAX_NFEV, **solver_options) -> GeodesicResult:
     r"""Solve the geodesic equation (Thm ``thm:g:geo``) from ``(c0, u0)`` with ``solve_ivp``.
 
     Parameters
@@ -218,22 +223,66 @@ def shoot(c0, u0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = 
     collapse_tol : float
         The integration stops (terminal event) when the shortest edge falls below
         ``collapse_tol`` times the length: the curve then leaves the immersions.
+    max_nfev : int
+        Budget of right-hand-side evaluations; when it is spent the result returns with status
+        ``"solver_failure"`` and a message saying so (a geodesic whose velocity is huge for the
+        time span would otherwise take astronomically many steps).
     **solver_options
-        Passed on to ``solve_ivp`` (e.g. ``max_step``).
+        ``max_step`` or ``first_step``, passed on to ``solve_ivp``; any other keyword is a
+        ``TypeError``.
 
     Returns
     -------
     GeodesicResult
         With ``status`` ``"completed"``, ``"edge_collapse"`` or ``"solver_failure"``;
         never NaNs: on a stop only the times before it are returned.
+
+    Notes
+    -----
+    Any finite magnitudes work: the geodesic from :math:`(\lambda c_0, \lambda\mu u_0)` is
+    :math:`\lambda c(\mu t)` (:math:`G` is scale-invariant, and geodesics are invariant under affine
+    changes of time), so the equation is solved for positions and velocities divided by powers
+    of two near their magnitudes (an exact operation) on the correspondingly scaled times.
+
+    Examples
+    --------
+    The self-intersecting geodesic of Example 4.9 is periodic with period :math:`2\pi`:
+
+    >>> import numpy as np
+    >>> import curvelib as cl
+    >>> c0, u0 = cl.self_intersection(0.0)
+    >>> geo = cl.shoot(c0, u0, [0.0, np.pi, 2 * np.pi])
+    >>> geo.status
+    'completed'
+    >>> bool(np.allclose(geo.c[-1], c0, atol=1e-8)), bool(np.allclose(geo.c[1], -c0, atol=1e-8))
+    (True, True)
+
+    Huge or tiny curves need no care:
+
+    >>> big = cl.shoot(1e300 * c0, 1e300 * u0, [0.0, np.pi])
+    >>> bool(np.allclose(big.c[-1] / 1e300, -c0, atol=1e-8))
+    True
     """
+    check_solver_options(solver_options, "shoot")
     c0 = as_polygon(c0, "c0")
     u0 = as_vertex_field(u0, c0.shape, "u0")
     t = as_times(t)
     check_tolerances(rtol, atol)
     n, d = c0.shape
-    centroid, drift = c0.mean(axis=0), u0.mean(axis=0)
+    # Exact normalisation: c0 / p and u0 / (p q) with powers of two p, q near the magnitudes; the
+    # geodesic of (c0, u0) at time t is p times the normalised one at time q t.
+    p = _power_of_two(float(np.abs(c0).max()))
+    c0, u0 = c0 / p, u0 / p
+    centroid, drift = kern.column_mean(c0), kern.column_mean(u0)
     c0, u0 = c0 - centroid, u0 - drift
+    u_max = float(np.abs(u0).max())
+    q = _power_of_two(u_max) if u_max > 0 else 1.0
+    u0 = u0 / q
+    with np.errstate(over="ignore"):
+        tau = t * q
+    if not np.all(np.isfinite(tau)):
+        raise ValueError(f"t spans {float(t[-1] - t[0]):.3g} at a speed of about {u_max * p:.3g}: the "
+                         "geodesic's time scale exceeds the floating-point range; request shorter times")
     scale = float(kern.lengths(kern.edges(c0)).sum())
     nd = n * d
     workspace = AccelerationKernel(d, n)
@@ -247,10 +296,20 @@ def shoot(c0, u0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = 
 
     # The state is coordinate-major, (c^T, u^T) flattened, so that the kernel streams rows.
     y0 = np.concatenate((c0.T.ravel(), u0.T.ravel()))
-    run = integrate(rhs, t, y0, rtol=rtol, atol=atol * scale, method=method, edge_lengths=edge_lengths,
-                    collapse_tol=collapse_tol, **solver_options)
+    options = {k: v * q for k, v in solver_options.items()}     # max_step, first_step: in normalised time
+    run = integrate(rhs, tau, y0, rtol=rtol, atol=atol * scale, method=method, edge_lengths=edge_lengths,
+                    collapse_tol=collapse_tol, max_nfev=max_nfev, **options)
     c = np.ascontiguousarray(run.y[:, :nd].reshape(-1, d, n).transpose(0, 2, 1))
     u = np.ascontiguousarray(run.y[:, nd:].reshape(-1, d, n).transpose(0, 2, 1))
-    return GeodesicResult(t=run.t, c=c, u=u, energy=np.asarray(energy(c, u), dtype=float).reshape(-1),
-                          status=run.status, message=run.message, t_stop=run.t_stop, centroid=centroid, drift=drift,
-                          nfev=run.nfev, solver=run.solver)
+    # G is scale-invariant and quadratic in the velocity: the energy of (p c, p q u) is q^2 that of (c, u)
+    # (Python floats: a physical energy beyond the float range is inf, without a warning).
+    energies = [q * q * float(e) for e in np.asarray(energy(c, u), dtype=float).reshape(-1)]
+    message = run.message
+    if run.status == "solver_failure" and q != 1.0 and "max_nfev" in message:
+        message = message.replace(f"stopped at t = {run.t_stop:.6g} of [{float(tau[0]):.6g}, {float(tau[-1]):.6g}]",
+                                  f"stopped at t = {run.t_stop / q:.6g} of [{float(t[0]):.6g}, {float(t[-1]):.6g}]")
+    with np.errstate(over="ignore"):
+        c, u = c * p, u * (p * q)
+    return GeodesicResult(t=run.t / q, c=c, u=u, energy=np.array(energies), status=run.status, message=message,
+                          t_stop=run.t_stop / q, centroid=centroid * p, drift=drift * p, nfev=run.nfev,
+                          solver=run.solver)

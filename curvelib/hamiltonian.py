@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _kernels as kern
-from ._integrate import check_tolerances, integrate
+from ._integrate import MAX_NFEV, check_solver_options, check_tolerances, integrate
 from ._validation import as_polygon, as_times, as_vertex_field
 
 __all__ = ["hamiltonian", "hamiltonian_gradient", "shoot_hamiltonian", "HamiltonianResult"]
@@ -122,7 +122,7 @@ class HamiltonianResult:
 
 
 def shoot_hamiltonian(c0, alpha0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = "DOP853",
-                      collapse_tol: float = 1e-8, **solver_options) -> HamiltonianResult:
+                      collapse_tol: float = 1e-8, max_nfev: int = MAX_NFEV, **solver_options) -> HamiltonianResult:
     r"""Integrate Hamilton's equations of Sec. ``sec:h`` on all of :math:`\mathcal P^1`.
 
     Unlike :func:`curvelib.shoot`, nothing is projected: ``c0`` keeps its centroid and
@@ -142,13 +142,29 @@ def shoot_hamiltonian(c0, alpha0, t, *, rtol: float = 1e-10, atol: float = 1e-12
         to ``max|alpha0|`` for ``alpha``.
     collapse_tol : float
         Stop when the shortest edge falls below ``collapse_tol`` times the length.
+    max_nfev : int
+        Budget of right-hand-side evaluations (status ``"solver_failure"`` when it is spent).
     **solver_options
-        Passed on to ``solve_ivp``.
+        ``max_step`` or ``first_step`` for ``solve_ivp``; other keywords are a ``TypeError``.
 
     Returns
     -------
     HamiltonianResult
+
+    Examples
+    --------
+    Only the zero-sum part of the momentum matters, and the centroid stays where it is:
+
+    >>> import numpy as np
+    >>> import curvelib as cl
+    >>> c0 = np.array([[2.0, 1.0], [1.0, 2.0], [0.0, 1.0], [1.0, 0.0]])
+    >>> alpha0 = np.array([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, 2.0]])
+    >>> a = cl.shoot_hamiltonian(c0, alpha0, [0.0, 0.3])
+    >>> b = cl.shoot_hamiltonian(c0, alpha0 + [5.0, -1.0], [0.0, 0.3])
+    >>> bool(np.allclose(a.c, b.c, atol=1e-9)), bool(np.allclose(a.c[-1].mean(axis=0), [1.0, 1.0]))
+    (True, True)
     """
+    check_solver_options(solver_options, "shoot_hamiltonian")
     c0 = as_polygon(c0, "c0")
     alpha0 = as_vertex_field(alpha0, c0.shape, "alpha0")
     t = as_times(t)
@@ -168,7 +184,7 @@ def shoot_hamiltonian(c0, alpha0, t, *, rtol: float = 1e-10, atol: float = 1e-12
     atol_vec = np.concatenate((np.full(nd, atol * length0), np.full(nd, atol * max(np.abs(alpha0).max(), 1e-300))))
     check_tolerances(rtol, atol)
     run = integrate(rhs, t, y0, rtol=rtol, atol=atol_vec, method=method, edge_lengths=edge_lengths,
-                    collapse_tol=collapse_tol, **solver_options)
+                    collapse_tol=collapse_tol, max_nfev=max_nfev, **solver_options)
     c = run.y[:, :nd].reshape(-1, n, d)
     alpha = run.y[:, nd:].reshape(-1, n, d)
     H = np.array([_hamiltonian(kern.lengths(kern.edges(ci)), ai) for ci, ai in zip(c, alpha)])

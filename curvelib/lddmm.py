@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial.distance import pdist
 
-from ._integrate import check_tolerances, integrate
+from ._integrate import MAX_NFEV, check_solver_options, check_tolerances, integrate
 from ._validation import (
     as_positive_scalar,
     as_real_array,
@@ -156,7 +156,8 @@ class LDDMMResult:
         return self.status == "completed"
 
 
-def lddmm_shoot(q0, p0, t, sigma=1.0, *, rtol=1e-10, atol=1e-12, method="DOP853", **solver_options) -> LDDMMResult:
+def lddmm_shoot(q0, p0, t, sigma=1.0, *, rtol=1e-10, atol=1e-12, method="DOP853", max_nfev=MAX_NFEV,
+                **solver_options) -> LDDMMResult:
     r"""Integrate Hamilton's equations of Gaussian landmark LDDMM with ``solve_ivp``.
 
     Parameters
@@ -171,11 +172,17 @@ def lddmm_shoot(q0, p0, t, sigma=1.0, *, rtol=1e-10, atol=1e-12, method="DOP853"
         Kernel width.
     rtol, atol : float
         Tolerances; ``atol`` is relative to ``max|q0|`` and ``max|p0|`` respectively.
+    max_nfev : int
+        Budget of right-hand-side evaluations (status ``"solver_failure"`` when it is spent:
+        landmarks that approach each other exponentially need ever smaller steps).
+    **solver_options
+        ``max_step`` or ``first_step`` for ``solve_ivp``; other keywords are a ``TypeError``.
 
     Returns
     -------
     LDDMMResult
     """
+    check_solver_options(solver_options, "lddmm_shoot")
     q0 = _as_landmarks(q0, "q0", distinct=True)
     p0 = as_vertex_field(p0, q0.shape, "p0")
     t = as_times(t)
@@ -191,7 +198,7 @@ def lddmm_shoot(q0, p0, t, sigma=1.0, *, rtol=1e-10, atol=1e-12, method="DOP853"
     atol_vec = np.concatenate((np.full(nd, atol * max(np.abs(q0).max(), 1e-300)),
                                np.full(nd, atol * max(np.abs(p0).max(), 1e-300))))
     check_tolerances(rtol, atol)
-    run = integrate(rhs, t, y0, rtol=rtol, atol=atol_vec, method=method, **solver_options)
+    run = integrate(rhs, t, y0, rtol=rtol, atol=atol_vec, method=method, max_nfev=max_nfev, **solver_options)
     q = run.y[:, :nd].reshape(-1, n, d)
     p = run.y[:, nd:].reshape(-1, n, d)
     H = np.array([_hamiltonian(qi, pi, sigma) for qi, pi in zip(q, p)])

@@ -1,5 +1,7 @@
 """Theorem 4.8: the acceleration against the Euler-Lagrange equation; shoot and its conservation laws."""
 
+import warnings
+
 import numpy as np
 import pytest
 from support import dense_momentum_matrix, random_polygon
@@ -131,3 +133,51 @@ def test_shoot_is_time_reversible(rng):
     fwd = cl.shoot(c0, u0, [0.0, 0.7])
     back = cl.shoot(fwd.c[-1], -fwd.u[-1], [0.0, 0.7])
     np.testing.assert_allclose(back.c[-1], c0 - c0.mean(axis=0), atol=1e-9)
+
+
+@pytest.mark.parametrize("scale", [1e-300, 1e-150, 1e150, 1e300])
+def test_shoot_at_extreme_scales_is_the_scaled_geodesic(rng, scale):
+    """G is scale-invariant: the geodesic from (s c0, s u0) is s times the one from (c0, u0), for any finite s."""
+    c0 = random_polygon(rng, 7, 2)
+    u0 = 0.5 * cl.pi_1(rng.normal(size=(7, 2)))
+    t = np.linspace(0, 0.8, 5)
+    ref = cl.shoot(c0, u0, t)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")             # no overflow or underflow warnings
+        big = cl.shoot(scale * c0, scale * u0, t)
+    assert big.status == "completed"
+    np.testing.assert_allclose(big.c / scale, ref.c, atol=1e-12)
+    np.testing.assert_allclose(big.u / scale, ref.u, atol=1e-12)
+    np.testing.assert_allclose(big.energy, ref.energy, rtol=1e-9)   # both drift by ~1e-11 along the path
+
+
+def test_shoot_with_a_huge_velocity_is_the_reparametrized_geodesic(rng):
+    """Geodesics are invariant under affine changes of time: speed mu on [0, T] is speed 1 on [0, mu T]."""
+    c0 = random_polygon(rng, 6, 2)
+    u0 = 0.5 * cl.pi_1(rng.normal(size=(6, 2)))
+    t = np.linspace(0, 0.6, 4)
+    ref = cl.shoot(c0, u0, t)
+    fast = cl.shoot(c0, 2.0**400 * u0, t / 2.0**400)
+    assert fast.status == "completed"
+    np.testing.assert_allclose(fast.c, ref.c, atol=1e-11)
+    np.testing.assert_allclose(fast.t, ref.t / 2.0**400)
+
+
+def test_solver_budget_stops_a_runaway_geodesic():
+    """A velocity of 1e200 on [0, 1] needs astronomically many steps: the budget stops it, with a message."""
+    c0, u0 = cl.self_intersection(0.3)
+    res = cl.shoot(c0, 1e200 * u0, [0.0, 1.0], max_nfev=2000)
+    assert res.status == "solver_failure" and not res.success
+    assert "max_nfev" in res.message and "shorter time span" in res.message
+    assert res.nfev <= 2000 + 20 and 0 < res.t_stop < 1
+    assert np.all(np.isfinite(res.c)) and np.all(np.isfinite(res.u))
+
+
+@pytest.mark.parametrize("fn, args", [(cl.shoot, "geodesic"), (cl.shoot_hamiltonian, "hamiltonian"),
+                                      (cl.lddmm_shoot, "lddmm")])
+def test_unknown_keywords_are_a_type_error(fn, args):
+    c0, u0 = cl.self_intersection_8()
+    with pytest.raises(TypeError, match="unexpected keyword argument.*'closed'"):
+        fn(c0, u0, [0.0, 1.0], closed=False)
+    with pytest.raises(ValueError, match="max_nfev must be a positive integer"):
+        fn(c0, u0, [0.0, 1.0], max_nfev=0)

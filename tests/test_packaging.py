@@ -65,3 +65,25 @@ def test_environment_yml_has_nothing_extra():
 
 def test_jupyter_book_is_version_1():
     assert constraint_pins()["jupyter-book"].startswith("1.")
+
+
+def test_the_core_imports_neither_matplotlib_nor_ipywidgets():
+    """`import curvelib` needs numpy and scipy only; plotting and widgets load on first use."""
+    import subprocess
+    code = ("import sys, curvelib, curvelib.verification; "
+            "print(sorted(m for m in ('matplotlib', 'ipywidgets', 'IPython') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]", f"the core loaded {out.strip()}"
+    lazy = subprocess.run([sys.executable, "-c", "import sys, curvelib; curvelib.plotting; print('matplotlib' in sys.modules)"],
+                          capture_output=True, text=True, check=True).stdout
+    assert lazy.strip() == "True"
+
+
+def test_core_dependencies_are_numpy_and_scipy():
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    assert sorted(canonicalize_name(Requirement(r).name) for r in project["dependencies"]) == ["numpy", "scipy"]
+    plot = {canonicalize_name(Requirement(r).name) for r in project["optional-dependencies"]["plot"]}
+    assert plot == {"matplotlib", "ipywidgets"}
+    for extra in ("book", "test"):
+        names = {canonicalize_name(Requirement(r).name) for r in project["optional-dependencies"][extra]}
+        assert plot <= names, f"the {extra} extra must include the plot extra"

@@ -50,8 +50,10 @@ def test_smooth_velocity_has_an_absolutely_continuous_momentum(rng):
     c = random_polygon(rng, 6, 2)
     dtheta = 2 * np.pi / 6
     a, b = rng.normal(size=(2, 2))
-    inside = (lambda th: (th > 0) & (th < dtheta))
-    k_theta = (lambda th: (inside(th) * np.pi / dtheta * np.sin(2 * np.pi * th / dtheta))[:, None] * a)
+
+    def k_theta(th):         # derivative of a bump inside edge 0
+        return (((th > 0) & (th < dtheta)) * np.pi / dtheta * np.sin(2 * np.pi * th / dtheta))[:, None] * a
+
     assert abs(cl.pair_momentum(c, rng.normal(size=c.shape), k_theta, order=20)) < 1e-14
     value = cl.pair_momentum(c, lambda th: np.cos(th)[:, None] * b, k_theta, order=20)   # h = sin(theta) b
     th = np.linspace(0, dtheta, 20001)

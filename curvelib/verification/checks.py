@@ -250,9 +250,13 @@ def check_momentum_converse():
     n, L, ell = 7, curve_length(c), edge_lengths(c)
     dtheta = 2 * np.pi / n
     a = rng.normal(size=2)
-    bump = (lambda th: np.where((th > 0) & (th < dtheta), np.sin(np.pi * th / dtheta) ** 2, 0.0))
-    bump_theta = (lambda th: np.where((th > 0) & (th < dtheta), np.pi / dtheta * np.sin(2 * np.pi * th / dtheta), 0.0))
-    k_theta = (lambda th: bump_theta(th)[:, None] * a)
+
+    def bump(th):            # a test field supported inside edge 0, vanishing at its end points
+        return np.where((th > 0) & (th < dtheta), np.sin(np.pi * th / dtheta) ** 2, 0.0)
+
+    def k_theta(th):
+        return np.where((th > 0) & (th < dtheta), np.pi / dtheta * np.sin(2 * np.pi * th / dtheta), 0.0)[:, None] * a
+
     linear = abs(solitons.pair_momentum(c, rng.normal(size=c.shape), k_theta, order=20))
     b = rng.normal(size=2)
     smooth = solitons.pair_momentum(c, lambda th: 2 * np.cos(2 * th)[:, None] * b, k_theta, order=20)
@@ -487,7 +491,7 @@ def lddmm_gap(t_end=2 * np.pi, samples=361):
     """Smallest LDDMM landmark distance from the Figure 2 data on ``[0, t_end]`` and the Hamiltonian drift."""
     q0, v0 = examples.self_intersection_8()
     t = np.linspace(0, t_end, samples)
-    geo = lddmm_shoot(q0, momentum_from_velocity(q0, v0), t)
+    geo = lddmm_shoot(q0, momentum_from_velocity(q0, v0), t, max_nfev=400_000)
     return t, min_pairwise_distance(geo.q), float(np.ptp(geo.hamiltonian) / geo.hamiltonian[0]), geo.status
 
 
