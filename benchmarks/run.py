@@ -28,7 +28,7 @@ def median_time(fn, repeat=7, number=1):
 
 
 def baseline_acceleration(c, u):
-    """Direct numpy transcription of Thm g:geo: (n, d) edges, one temporary per term, cumsum."""
+    """Direct numpy transcription of Theorem 4.8: (n, d) edges, one temporary per term, cumsum."""
     d = c.shape[1]
     e = np.roll(c, -1, axis=0) - c
     du = np.roll(u, -1, axis=0) - u
@@ -56,7 +56,7 @@ def smooth_curve(n, d=2):
 
 
 def bench_acceleration(sizes):
-    print("\n## geodesic_acceleration (Thm g:geo), d = 2")
+    print("\n## geodesic_acceleration (Theorem 4.8), d = 2")
     print(f"{'n':>9} {'curvelib ms':>12} {'ns/vertex':>10} {'baseline ms':>12} {'ratio':>7} {'kernel ns/vertex':>17}")
     rows = []
     for n in sizes:

@@ -38,7 +38,7 @@ def as_polygon(c, name: str = "c", check_edges: bool = True) -> np.ndarray:
     """Validate a closed polygon: a finite real array of shape ``(n, d)``, n >= 3, d >= 2.
 
     With ``check_edges`` (the default) every edge must have positive length, since the
-    metric of Def. ``def:m:metric`` divides by the edge lengths; a polygon with a
+    metric of Definition 2.4 divides by the edge lengths; a polygon with a
     zero-length edge is not an immersion.
     """
     arr = as_real_array(c, name)

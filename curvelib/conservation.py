@@ -1,4 +1,4 @@
-r"""Quantities conserved along geodesics of :math:`G` (Noether, Sec. ``sec:h``).
+r"""Quantities conserved along geodesics of :math:`G` (Noether, Section 5).
 
 Each function takes a single state (arrays of shape ``(n, d)``) or a whole sampled
 path (shape ``(T, n, d)``) and returns one value per state.
@@ -21,7 +21,7 @@ def _per_state(fn, c, u):
 
 
 def energy(c, u):
-    r""":math:`G_c(c_t, c_t)` (Def. ``def:m:metric``); float, or ``(T,)`` for a path."""
+    r""":math:`G_c(c_t, c_t)` (Definition 2.4); float, or ``(T,)`` for a path."""
     return _per_state(lambda ci, ui: metric(ci, ui, ui), c, u)
 
 

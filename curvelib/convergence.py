@@ -1,6 +1,6 @@
-r"""Convergence studies: piecewise linear geodesics against exact geodesics (the remark after Figure 1).
+r"""Convergence studies: piecewise linear geodesics against exact geodesics (Remark 4.10).
 
-The paper (Section 4, after Figure 1) states that the geodesics of the piecewise linear
+Remark 4.10 of the paper states that the geodesics of the piecewise linear
 interpolants :math:`(c^{(n)}, h^{(n)})` of smooth initial data are :math:`O(1/n)`-close to the
 true geodesic in :math:`W^{1,\infty}`.  This module measures that: it shoots the interpolants
 with :func:`curvelib.shoot` and compares them with a reference geodesic, either the exact
@@ -125,7 +125,7 @@ def convergence_study(curve, velocity, ns, T, *, n_times=5, m=None, rtol=1e-11, 
     r"""Measure how geodesics of piecewise linear interpolants converge to the exact geodesic (d = 2).
 
     For each ``n``, the initial curve and velocity are interpolated at :math:`\theta^i = 2\pi i/n`
-    (the data :math:`(c^{(n)}, h^{(n)})` of the remark after Fig. ``fig:selfintersection``),
+    (the data :math:`(c^{(n)}, h^{(n)})` of Remark 4.10),
     shot with :func:`curvelib.shoot`, and compared in :math:`W^{1,\infty}` with the exact
     geodesic of :func:`exact_smooth_geodesic` at ``n_times`` times in :math:`[0, T]`.
 
@@ -161,7 +161,7 @@ def polygon_convergence_study(c_fine, u_fine, ns, T, *, reference="exact", n_tim
     with ``n`` vertices takes every ``m/n``-th vertex.  The reference geodesic is
 
     - ``"exact"`` (d = 2): :func:`exact_planar_geodesic` of the fine polygon, which *is* the
-      exact geodesic of the Lipschitz data (Thm ``thm:s:totally``);
+      exact geodesic of the Lipschitz data (Theorem 4.1);
     - ``"shoot"`` (any d): :func:`curvelib.shoot` of the fine polygon: a self-convergence
       study against a much finer discretization, to be reported as such.
 

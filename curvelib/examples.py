@@ -1,12 +1,11 @@
 r"""Initial conditions of the paper's examples and figures, and subdivision of polygons.
 
-- :func:`self_intersection`: the closed-form geodesic of Example ``ex:selfintersection``
-  (Fig. ``fig:selfintersection``).
-- :func:`self_intersection_8`: the 8-point initial condition of Fig.
-  ``fig:selfintersection4`` and Fig. ``fig:lddmm1``, which the paper does not print (see
+- :func:`self_intersection`: the closed-form geodesic of Example 4.9
+  (Figure 1).
+- :func:`self_intersection_8`: the 8-point initial condition of Figure 2 and Figure 4, which the paper does not print (see
   the docstring for the documented choice).
 - :func:`subdivide`: cut every edge into ``k`` equal pieces.  By total geodesy
-  (Thm ``thm:s:totally``) the geodesic from a subdivided initial condition is the
+  (Theorem 4.1) the geodesic from a subdivided initial condition is the
   subdivided geodesic.
 """
 
@@ -21,7 +20,7 @@ __all__ = ["self_intersection", "self_intersection_8", "subdivide", "peanut", "e
 
 
 def self_intersection(t):
-    r"""The 4-point geodesic of Example ``ex:selfintersection`` and its velocity at time ``t``.
+    r"""The 4-point geodesic of Example 4.9 and its velocity at time ``t``.
 
     .. math::
 
@@ -47,7 +46,7 @@ def self_intersection(t):
 
 
 def self_intersection_8(t0: float = np.pi / 4):
-    r"""The 8-point initial condition used for Figs. ``fig:selfintersection4`` and ``fig:lddmm1``.
+    r"""The 8-point initial condition used for Figure 2 and Figure 4.
 
     The paper does not print it.  Documented choice: the 4-point example at time ``t0``
     (default :math:`\pi/4`, where the curve is a square and all landmarks are distinct,
@@ -79,6 +78,17 @@ def subdivide(c, k: int):
     Returns
     -------
     ndarray, shape (..., n * k, d)
+
+    Examples
+    --------
+    >>> import curvelib as cl
+    >>> cl.subdivide([[0.0, 0.0], [2.0, 0.0], [2.0, 2.0]], 2)
+    array([[0., 0.],
+           [1., 0.],
+           [2., 0.],
+           [2., 1.],
+           [2., 2.],
+           [1., 1.]])
     """
     if isinstance(k, bool) or not isinstance(k, (int, np.integer)):
         raise TypeError(f"k must be an integer, got {k!r}")
@@ -98,7 +108,7 @@ def peanut(theta, pinch=0.85):
 
     For ``pinch`` :math:`p` close to 1 the points at :math:`\theta=\pi/2` and
     :math:`3\pi/2` are close in space (distance :math:`2(1-p)`) but half the curve apart
-    along it: the landmark of Fig. ``fig:kernels3``.  ``pinch = 0`` is an ellipse.
+    along it: the landmark of Figure 3.  ``pinch = 0`` is an ellipse.
 
     Returns an array of shape ``(len(theta), 2)``.
     """
@@ -115,7 +125,7 @@ def equilateral_polygon(points, n: int, edge_length=None, start: int = 0):
     method so that the ``n``-th step lands back on the start.  All ``n`` edges of the
     result have length ``h`` to ~1e-12 relative; the polygon is then scaled so that they
     have length ``edge_length`` (if given).  Since the :math:`H^1` cometric depends only on
-    edge lengths (Lemma ``lem:l:cometrics``), all such polygons share the same :math:`K(q)`.
+    edge lengths (Lemma 6.3), all such polygons share the same :math:`K(q)`.
 
     Returns
     -------
@@ -160,7 +170,7 @@ def bean(theta):
     r"""A smooth non-convex simple closed curve :math:`(\cos\theta + 0.35\cos 2\theta,\ \sin\theta + 0.25\sin 2\theta)`.
 
     With :func:`bean_velocity` it is the first initial condition of the convergence study
-    (the remark after Fig. ``fig:selfintersection``).  Shape ``(len(theta), 2)``.
+    (Remark 4.10).  Shape ``(len(theta), 2)``.
     """
     theta = as_real_array(theta, "theta")
     return np.stack([np.cos(theta) + 0.35 * np.cos(2 * theta), np.sin(theta) + 0.25 * np.sin(2 * theta)], -1)

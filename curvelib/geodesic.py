@@ -1,4 +1,4 @@
-r"""The geodesic equation on piecewise linear curves (Thm ``thm:g:geo``) and shooting.
+r"""The geodesic equation on piecewise linear curves (Theorem 4.8) and shooting.
 
 .. math::
 
@@ -79,7 +79,7 @@ class AccelerationKernel:
         np.divide(1.0, ell, out=inv)
         g_cu = np.dot(ed, inv) / length  # G_c(c, u)
         g_uu = np.dot(dd, inv) / length  # G_c(u, u)
-        # m^i = w^i * ell^i with w the argument of D_s^{-1} pi_0 in Thm g:geo:
+        # m^i = w^i * ell^i with w the argument of D_s^{-1} pi_0 in Theorem 4.8:
         # m = (<e,du> du - |du|^2 e / 2) / ell^2.  pi_0 then D_s^{-1} gives
         # cumsum(m - ell * sum(m) / L) shifted by one and centred.
         np.multiply(inv, inv, out=inv)
@@ -104,7 +104,7 @@ class AccelerationKernel:
 
 
 def _acceleration_cm(c: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """One evaluation of Thm ``thm:g:geo`` on ``(d, n)`` arrays with a fresh workspace."""
+    """One evaluation of Theorem 4.8 on ``(d, n)`` arrays with a fresh workspace."""
     return AccelerationKernel(*c.shape)(c, u)
 
 
@@ -112,13 +112,13 @@ def _check_mean_zero(x: np.ndarray, name: str, scale: float) -> None:
     mean = kern.column_mean(x)
     if np.any(np.abs(mean) > _MEAN_RTOL * max(scale, 1e-300)):
         raise ValueError(
-            f"{name} must have zero mean (the geodesic equation of Thm g:geo lives on P^1_0); "
+            f"{name} must have zero mean (the geodesic equation of Theorem 4.8 lives on P^1_0); "
             f"got mean {mean}. Pass {name} - {name}.mean(axis=0), or use shoot(), which removes means."
         )
 
 
 def geodesic_acceleration(c, u) -> np.ndarray:
-    r"""The acceleration :math:`c_{tt} = \Gamma_c(u, u)` of Thm ``thm:g:geo``, in O(n).
+    r"""The acceleration :math:`c_{tt} = \Gamma_c(u, u)` of Theorem 4.8, in O(n).
 
     Parameters
     ----------
@@ -138,6 +138,16 @@ def geodesic_acceleration(c, u) -> np.ndarray:
         If ``c`` or ``u`` does not have zero mean (translations are factored out, and
         the equation's term :math:`-\frac12 G_c(u,u)c` is only meaningful on
         :math:`\mathcal P^1_0`), or on invalid shapes/values.
+
+    Examples
+    --------
+    Along the geodesic of Example 4.9, :math:`c(t) = \cos t\,a + \sin t\,b`, the acceleration is :math:`-c`:
+
+    >>> import numpy as np
+    >>> import curvelib as cl
+    >>> c, u = cl.self_intersection(0.7)
+    >>> bool(np.allclose(cl.geodesic_acceleration(c, u), -c))
+    True
     """
     # Edge lengths are checked on the kernel's own output (one pass fewer than as_polygon's check).
     c = as_polygon(c, check_edges=False)
@@ -205,7 +215,7 @@ def _power_of_two(x: float) -> float:
 
 def shoot(c0, u0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = "DOP853",
           collapse_tol: float = 1e-8, max_nfev: int = MAX_NFEV, **solver_options) -> GeodesicResult:
-    r"""Solve the geodesic equation (Thm ``thm:g:geo``) from ``(c0, u0)`` with ``solve_ivp``.
+    r"""Solve the geodesic equation (Theorem 4.8) from ``(c0, u0)`` with ``solve_ivp``.
 
     Parameters
     ----------

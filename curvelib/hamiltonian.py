@@ -1,4 +1,4 @@
-r"""Hamilton's equations with the extended cometric on all of :math:`\mathcal P^1` (Sec. ``sec:h``).
+r"""Hamilton's equations with the extended cometric on all of :math:`\mathcal P^1` (Section 5).
 
 .. math::
 
@@ -8,13 +8,13 @@ r"""Hamilton's equations with the extended cometric on all of :math:`\mathcal P^
 
 With :math:`\alpha' = \alpha - \bar\alpha` and the cumulative sums
 :math:`A^m = \sum_{j \le m}\alpha'^j` (which do not depend on ``c``), the cometric of
-Thm ``thm:p:cometric`` becomes
+Theorem 3.5 becomes
 
 .. math::
 
     H = \tfrac12\Big(\ell_c \sum_m \ell^m |A^m|^2 - \big|\sum_m \ell^m A^m\big|^2\Big),
 
-a function of the edge lengths only (Lemma ``lem:l:cometrics``).  Hence
+a function of the edge lengths only (Lemma 6.3).  Hence
 :math:`\partial H/\partial\ell^m = \frac12(S_2 + \ell_c|A^m|^2) - \langle S_1, A^m\rangle`
 with :math:`S_1 = \sum\ell^m A^m`, :math:`S_2 = \sum\ell^m|A^m|^2`, and
 :math:`\partial_c H = D_s^*\big(\frac{\partial H}{\partial\ell}\, e\big)`: an exact
@@ -58,7 +58,7 @@ def _grad_c(c: np.ndarray, alpha: np.ndarray) -> np.ndarray:
 
 
 def hamiltonian(c, alpha) -> float:
-    r"""The Hamiltonian :math:`H(c,\alpha) = \frac12 K_c(\alpha,\alpha)` of Def. ``def:h:hamiltonian``.
+    r"""The Hamiltonian :math:`H(c,\alpha) = \frac12 K_c(\alpha,\alpha)` of Definition 5.1.
 
     Parameters
     ----------
@@ -77,7 +77,7 @@ def hamiltonian(c, alpha) -> float:
 
 
 def hamiltonian_gradient(c, alpha) -> tuple[np.ndarray, np.ndarray]:
-    r"""Exact gradient :math:`(\partial_c H, \partial_\alpha H)` of the Hamiltonian (Sec. ``sec:h``).
+    r"""Exact gradient :math:`(\partial_c H, \partial_\alpha H)` of the Hamiltonian (Section 5).
 
     Returns
     -------
@@ -123,10 +123,10 @@ class HamiltonianResult:
 
 def shoot_hamiltonian(c0, alpha0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = "DOP853",
                       collapse_tol: float = 1e-8, max_nfev: int = MAX_NFEV, **solver_options) -> HamiltonianResult:
-    r"""Integrate Hamilton's equations of Sec. ``sec:h`` on all of :math:`\mathcal P^1`.
+    r"""Integrate Hamilton's equations of Section 5 on all of :math:`\mathcal P^1`.
 
     Unlike :func:`curvelib.shoot`, nothing is projected: ``c0`` keeps its centroid and
-    ``alpha0`` may have any sum.  By the theorem of Sec. ``sec:h`` the range of
+    ``alpha0`` may have any sum.  By the theorem of Section 5 the range of
     :math:`\check K_c` is :math:`\mathcal P^1_0`, so the centroid of ``c`` stays fixed,
     and the curve is the geodesic with initial velocity ``velocity(c0, alpha0)``.
 

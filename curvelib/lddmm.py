@@ -1,6 +1,6 @@
-r"""Landmark LDDMM with a Gaussian kernel, for contrast with the :math:`H^1` metric (Sec. ``sec:l``).
+r"""Landmark LDDMM with a Gaussian kernel, for contrast with the :math:`H^1` metric (Section 6).
 
-The LDDMM cometric of Lemma ``lem:l:cometrics`` with the scalar Gaussian kernel
+The LDDMM cometric of Lemma 6.3 with the scalar Gaussian kernel
 :math:`\mathbf k^H(x, y) = \exp(-|x-y|^2/(2\sigma^2))\,I_d` gives the Hamiltonian
 
 .. math:: H(q, p) = \tfrac12\sum_{i,j} k_{ij}\langle p^i, p^j\rangle, \qquad k_{ij} = e^{-|q^i-q^j|^2/(2\sigma^2)},
@@ -65,7 +65,15 @@ def gaussian_kernel(q, sigma=1.0) -> np.ndarray:
     Returns
     -------
     ndarray, shape (n, n)
-        The full cometric of Lemma ``lem:l:cometrics`` is ``np.kron(k, np.eye(d))``.
+        The full cometric of Lemma 6.3 is ``np.kron(k, np.eye(d))``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import curvelib as cl
+    >>> K = cl.gaussian_kernel([[0.0, 0.0], [1.0, 0.0]], sigma=1.0)
+    >>> bool(np.isclose(K[0, 1], np.exp(-0.5))), bool(np.allclose(np.diag(K), 1))
+    (True, True)
     """
     q = _as_landmarks(q)
     sigma = as_positive_scalar(sigma, "sigma")
@@ -73,7 +81,7 @@ def gaussian_kernel(q, sigma=1.0) -> np.ndarray:
 
 
 def lddmm_hamiltonian(q, p, sigma=1.0) -> float:
-    """:math:`H(q,p) = \\frac12\\sum_{ij}k_{ij}\\langle p^i,p^j\\rangle` (Lemma ``lem:l:cometrics``)."""
+    """:math:`H(q,p) = \\frac12\\sum_{ij}k_{ij}\\langle p^i,p^j\\rangle` (Lemma 6.3)."""
     q = _as_landmarks(q)
     p = as_vertex_field(p, q.shape, "p")
     return float(_hamiltonian(q, p, as_positive_scalar(sigma, "sigma")))
@@ -105,7 +113,7 @@ def lddmm_gradient(q, p, sigma=1.0):
 
 
 def momentum_from_velocity(q, v, sigma=1.0) -> np.ndarray:
-    r"""Initial momentum :math:`p = (K^H_q)^{-1} v` for landmark velocities ``v`` (Lemma ``lem:l:cometrics``).
+    r"""Initial momentum :math:`p = (K^H_q)^{-1} v` for landmark velocities ``v`` (Lemma 6.3).
 
     Raises
     ------

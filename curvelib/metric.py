@@ -1,4 +1,4 @@
-r"""The scale-invariant :math:`H^1` metric on polygons and its inverse (Thm ``thm:p:metric``, Lemma ``lem:h:extended_cometric``).
+r"""The scale-invariant :math:`H^1` metric on polygons and its inverse (Theorem 3.5, Lemma 5.4).
 
 .. math::
 
@@ -6,7 +6,7 @@ r"""The scale-invariant :math:`H^1` metric on polygons and its inverse (Thm ``th
 
 Velocities ``h, k`` and covectors ``alpha, beta`` are vertex arrays of shape ``(n, d)``.
 Everything is O(n) except :func:`extended_cometric`, which returns the dense
-``(n, n)`` matrix of Lemma ``lem:h:extended_cometric`` for figures and checks.
+``(n, n)`` matrix of Lemma 5.4 for figures and checks.
 """
 
 from __future__ import annotations
@@ -26,7 +26,7 @@ def _validated(c, *fields):
 
 
 def metric(c, h, k) -> float:
-    r"""The metric :math:`G_c(h, k)` of Thm ``thm:p:metric``.
+    r"""The metric :math:`G_c(h, k)` of Theorem 3.5.
 
     Parameters
     ----------
@@ -39,6 +39,17 @@ def metric(c, h, k) -> float:
     Returns
     -------
     float
+
+    Examples
+    --------
+    :math:`G_c(c, c) = 1` for every curve (the derivative of the log-length in direction ``c``),
+    and a rotation of the square inscribed in the unit circle has unit speed:
+
+    >>> import numpy as np
+    >>> import curvelib as cl
+    >>> c = np.array([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]])
+    >>> round(cl.metric(c, c, c), 12), round(cl.metric(c, c @ [[0, 1], [-1, 0]], c @ [[0, 1], [-1, 0]]), 12)
+    (1.0, 1.0)
     """
     c, h, k = _validated(c, ("h", h), ("k", k))
     ell = kern.lengths(kern.edges(c))
@@ -46,11 +57,20 @@ def metric(c, h, k) -> float:
 
 
 def momentum(c, h) -> np.ndarray:
-    r"""The momentum map :math:`\check G_c(h)` of Thm ``thm:p:mom``.
+    r"""The momentum map :math:`\check G_c(h)` of Theorem 3.5.
 
     :math:`(\check G_c h)^i = \frac1{\ell_c}\Big(\frac{h^i-h^{i-1}}{\ell^{i-1}} - \frac{h^{i+1}-h^i}{\ell^i}\Big)`,
     i.e. :math:`\frac1{\ell_c} D_s^*(D_s h\, ds)`.  The result (shape ``(n, d)``) always
     has zero sum, and ``(momentum(c, h) * k).sum() == metric(c, h, k)``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import curvelib as cl
+    >>> rng = np.random.default_rng(0)
+    >>> c, h, k = rng.normal(size=(3, 6, 2))
+    >>> bool(np.isclose((cl.momentum(c, h) * k).sum(), cl.metric(c, h, k)))
+    True
     """
     c, h = _validated(c, ("h", h))
     ell = kern.lengths(kern.edges(c))
@@ -58,12 +78,12 @@ def momentum(c, h) -> np.ndarray:
 
 
 def cometric(c, alpha, beta) -> float:
-    r"""The cometric :math:`G_c^{-1}(\alpha, \beta)` of Thm ``thm:p:cometric``.
+    r"""The cometric :math:`G_c^{-1}(\alpha, \beta)` of Theorem 3.5.
 
     .. math:: G^{-1}_c(\alpha,\beta) = \sum_{i,j}\big(\lambda^1\lambda^{\max(i,j)} - \lambda^i\lambda^j\big)\langle\alpha^i,\beta^j\rangle
 
     evaluated in O(n) as :math:`\ell_c\sum_k \ell^k\langle a^k, b^k\rangle` with
-    :math:`a = (D_s^*)^{-1}\alpha/ds` (proof of Thm ``thm:p:cometric``, Lemma ``lem:b:cometric``).
+    :math:`a = (D_s^*)^{-1}\alpha/ds` (proof of Theorem 3.5, Lemma B.2).
 
     Parameters
     ----------
@@ -72,6 +92,18 @@ def cometric(c, alpha, beta) -> float:
         Covectors in :math:`T^*\mathcal{PI}^1_0`, i.e. with zero sum over the vertices;
         a ``ValueError`` is raised otherwise.  For arbitrary covectors use
         :func:`extended_cometric` or :func:`velocity`.
+
+    Examples
+    --------
+    The cometric inverts the metric on mean-zero velocities:
+
+    >>> import numpy as np
+    >>> import curvelib as cl
+    >>> rng = np.random.default_rng(1)
+    >>> c, h = rng.normal(size=(2, 7, 2))
+    >>> alpha = cl.momentum(c, h)
+    >>> bool(np.isclose(cl.cometric(c, alpha, alpha), cl.metric(c, h, h)))
+    True
     """
     c, alpha, beta = _validated(c, ("alpha", alpha), ("beta", beta))
     check_sum_zero(alpha, None, "alpha", "T*PI^1_0")
@@ -83,7 +115,7 @@ def cometric(c, alpha, beta) -> float:
 
 
 def extended_cometric(c) -> np.ndarray:
-    r"""The scalar weights :math:`K_{ij}(c)` of the extended cometric (Lemma ``lem:h:extended_cometric``).
+    r"""The scalar weights :math:`K_{ij}(c)` of the extended cometric (Lemma 5.4).
 
     .. math::
 
@@ -95,7 +127,7 @@ def extended_cometric(c) -> np.ndarray:
     (1-based indices as in the paper).  Then
     :math:`K_c(\alpha,\beta) = \sum_{ij}K_{ij}\langle\alpha^i,\beta^j\rangle` (the paper
     prints :math:`\langle\alpha^i,\alpha^j\rangle`, a typo) and ``K`` is the
-    Moore-Penrose pseudo-inverse of the momentum matrix (Lemma ``lem:h:pseudo``).
+    Moore-Penrose pseudo-inverse of the momentum matrix (Lemma 5.2).
 
     Dense by nature: O(n^2) memory.  To apply :math:`K_c` to a covector use
     :func:`velocity`, which is O(n).
@@ -108,6 +140,16 @@ def extended_cometric(c) -> np.ndarray:
     -------
     ndarray, shape (n, n)
         Symmetric, positive semi-definite, with the constant vector in its kernel.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import curvelib as cl
+    >>> rng = np.random.default_rng(2)
+    >>> c, h = rng.normal(size=(2, 5, 3))
+    >>> K = cl.extended_cometric(c)
+    >>> bool(np.allclose(K @ cl.momentum(c, h), h - h.mean(axis=0))), bool(np.allclose(K @ np.ones(5), 0))
+    (True, True)
     """
     c = as_polygon(c)
     n = c.shape[0]
@@ -125,7 +167,7 @@ def extended_cometric(c) -> np.ndarray:
 
 
 def velocity(c, alpha) -> np.ndarray:
-    r"""Apply the extended cometric: :math:`\check K_c\alpha` (Def. ``def:h:hamiltonian``, Lemma ``lem:h:pseudo``).
+    r"""Apply the extended cometric: :math:`\check K_c\alpha` (Definition 5.1, Lemma 5.2).
 
     :math:`\check K_c = \iota_1\circ(\check G_c|_{\mathcal P^1_0})^{-1}\circ\iota_1^*`.
     The mean of ``alpha`` is removed (:math:`\iota_1^*`), then
@@ -145,6 +187,15 @@ def velocity(c, alpha) -> np.ndarray:
     ndarray, shape (n, d)
         The mean-zero velocity ``h`` with ``momentum(c, h) == alpha - alpha.mean(0)``;
         equals ``extended_cometric(c) @ alpha``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import curvelib as cl
+    >>> rng = np.random.default_rng(3)
+    >>> c, alpha = rng.normal(size=(2, 9, 2))
+    >>> bool(np.allclose(cl.velocity(c, alpha), cl.extended_cometric(c) @ alpha))
+    True
     """
     c = as_polygon(c, check_edges=False)        # the edges are checked below, on the kernel's lengths
     alpha = as_vertex_field(alpha, c.shape, "alpha")

@@ -1,4 +1,4 @@
-r"""Discrete arc-length calculus on closed polygons (Lemma ``lem:p:Ds2``).
+r"""Discrete arc-length calculus on closed polygons (Lemma 3.4).
 
 A closed polygon with ``n`` vertices in :math:`\mathbb R^d` is an array ``c`` of shape
 ``(n, d)``; edge ``i`` runs from vertex ``i`` to vertex ``(i + 1) % n``.  Indices are
@@ -8,7 +8,7 @@ A closed polygon with ``n`` vertices in :math:`\mathbb R^d` is an array ``c`` of
 Vertex arrays (space :math:`\mathcal P^1`, shape ``(n, d)``) hold velocities and
 covectors; edge arrays (space :math:`\mathcal P^0`, shape ``(n, d)``) hold piecewise
 constant fields such as :math:`D_s h`.  Covectors are paired with vectors by the
-Euclidean product (Def. ``def:p:coordinates``).
+Euclidean product (Definition 3.3).
 
 Every operator costs O(n): the inverses are cumulative sums, no ``n x n`` matrix is
 ever formed.  The public functions validate their input and take the polygon ``c``;
@@ -39,7 +39,7 @@ __all__ = [
 
 # --------------------------------------------------------------------------- public API
 def edge_vectors(c) -> np.ndarray:
-    """Edge vectors :math:`c^{i+1} - c^i` of a closed polygon (Def. ``def:p:piecewise``).
+    """Edge vectors :math:`c^{i+1} - c^i` of a closed polygon (Definition 3.1).
 
     Parameters
     ----------
@@ -54,7 +54,15 @@ def edge_vectors(c) -> np.ndarray:
 
 
 def edge_lengths(c) -> np.ndarray:
-    r"""Edge lengths :math:`\ell^i = |c^{i+1} - c^i|` (Def. ``def:p:piecewise``), shape ``(n,)``."""
+    r"""Edge lengths :math:`\ell^i = |c^{i+1} - c^i|` (Definition 3.1), shape ``(n,)``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import curvelib as cl
+    >>> cl.edge_lengths([[0.0, 0.0], [3.0, 0.0], [3.0, 4.0]])
+    array([3., 4., 5.])
+    """
     return kern.lengths(kern.edges(as_polygon(c, check_edges=False)))
 
 
@@ -64,7 +72,7 @@ def curve_length(c) -> float:
 
 
 def tail_sums(c) -> np.ndarray:
-    r"""The paper's :math:`\lambda^i = \sum_{j \ge i} \ell^j` (Def. ``def:p:piecewise``).
+    r"""The paper's :math:`\lambda^i = \sum_{j \ge i} \ell^j` (Definition 3.1).
 
     Returns an array of shape ``(n,)`` with ``lam[i] = ell[i:].sum()`` (0-based), so
     ``lam[0]`` is the length of the curve.
@@ -73,7 +81,7 @@ def tail_sums(c) -> np.ndarray:
 
 
 def pi_1(h) -> np.ndarray:
-    r"""The :math:`L^2(d\theta)`-orthogonal projection onto :math:`\mathcal P^1_0` (Lemma ``lem:p:Ds2``).
+    r"""The :math:`L^2(d\theta)`-orthogonal projection onto :math:`\mathcal P^1_0` (Lemma 3.4).
 
     :math:`(\pi_1 h)^i = h^i - \frac1n\sum_j h^j`; ``h`` has shape ``(n, d)``.
     """
@@ -85,7 +93,7 @@ def pi_1(h) -> np.ndarray:
 
 
 def pi_0(c, k) -> np.ndarray:
-    r"""The :math:`L^2(ds)`-orthogonal projection onto :math:`\mathcal P^0_0` (Lemma ``lem:p:Ds2``).
+    r"""The :math:`L^2(ds)`-orthogonal projection onto :math:`\mathcal P^0_0` (Lemma 3.4).
 
     :math:`(\pi_0 k)^i = k^i - \frac{1}{\ell_c}\sum_j k^j \ell^j` for an edge array ``k``
     of shape ``(n, d)``.
@@ -96,7 +104,7 @@ def pi_0(c, k) -> np.ndarray:
 
 
 def d_s(c, h) -> np.ndarray:
-    r"""Arc-length derivative :math:`(D_s h)^i = (h^{i+1} - h^i)/\ell^i` (Lemma ``lem:p:Ds2``).
+    r"""Arc-length derivative :math:`(D_s h)^i = (h^{i+1} - h^i)/\ell^i` (Lemma 3.4).
 
     Maps a vertex array ``h`` (shape ``(n, d)``) to an edge array (shape ``(n, d)``).
     """
@@ -106,12 +114,23 @@ def d_s(c, h) -> np.ndarray:
 
 
 def d_s_inverse(c, k) -> np.ndarray:
-    r"""Inverse of :math:`D_s: \mathcal P^1_0 \to \mathcal P^0_0` (Lemma ``lem:p:Ds2``).
+    r"""Inverse of :math:`D_s: \mathcal P^1_0 \to \mathcal P^0_0` (Lemma 3.4).
 
     :math:`(D_s^{-1}k)^i = \sum_{j<i} k^j\ell^j - \frac1n\sum_m\sum_{j<m}k^j\ell^j`
     (0-based sums here).  ``k`` is an edge array of shape ``(n, d)`` with
     :math:`\sum_i k^i\ell^i = 0` (the domain :math:`\mathcal P^0_0`); a ``ValueError`` is
     raised otherwise.  The result is a mean-zero vertex array of shape ``(n, d)``.
+
+    Examples
+    --------
+    :math:`D_s^{-1}` undoes :math:`D_s` up to the mean:
+
+    >>> import numpy as np
+    >>> import curvelib as cl
+    >>> rng = np.random.default_rng(4)
+    >>> c, h = rng.normal(size=(2, 8, 2))
+    >>> bool(np.allclose(cl.d_s_inverse(c, cl.d_s(c, h)), h - h.mean(axis=0)))
+    True
     """
     c = as_polygon(c)
     k = as_vertex_field(k, c.shape, "k")
@@ -121,21 +140,21 @@ def d_s_inverse(c, k) -> np.ndarray:
 
 
 def times_ds(c, k) -> np.ndarray:
-    r""":math:`(k\,ds)^i = k^i \ell^i`: an edge field as a covector on :math:`\mathcal P^0` (Lemma ``lem:p:Ds2``)."""
+    r""":math:`(k\,ds)^i = k^i \ell^i`: an edge field as a covector on :math:`\mathcal P^0` (Lemma 3.4)."""
     c = as_polygon(c)
     k = as_vertex_field(k, c.shape, "k")
     return k * kern.lengths(kern.edges(c))[:, None]
 
 
 def divide_ds(c, beta) -> np.ndarray:
-    r""":math:`(\beta/ds)^i = \beta^i/\ell^i`: the density of an edge covector (Lemma ``lem:p:Ds2``)."""
+    r""":math:`(\beta/ds)^i = \beta^i/\ell^i`: the density of an edge covector (Lemma 3.4)."""
     c = as_polygon(c)
     beta = as_vertex_field(beta, c.shape, "beta")
     return beta / kern.lengths(kern.edges(c))[:, None]
 
 
 def d_s_adjoint(c, beta) -> np.ndarray:
-    r"""Adjoint :math:`(D_s^*\beta)^i = \beta^{i-1}/\ell^{i-1} - \beta^i/\ell^i` (Lemma ``lem:p:Ds2``).
+    r"""Adjoint :math:`(D_s^*\beta)^i = \beta^{i-1}/\ell^{i-1} - \beta^i/\ell^i` (Lemma 3.4).
 
     Maps an edge covector ``beta`` (shape ``(n, d)``) to a vertex covector, so that
     ``(beta * d_s(c, h)).sum() == (d_s_adjoint(c, beta) * h).sum()`` for every ``h``.
@@ -146,7 +165,7 @@ def d_s_adjoint(c, beta) -> np.ndarray:
 
 
 def d_s_adjoint_inverse(c, alpha) -> np.ndarray:
-    r"""Inverse of :math:`D_s^*: (\mathcal P^0_0)^* \to (\mathcal P^1_0)^*` (Lemma ``lem:p:Ds2``).
+    r"""Inverse of :math:`D_s^*: (\mathcal P^0_0)^* \to (\mathcal P^1_0)^*` (Lemma 3.4).
 
     :math:`((D_s^*)^{-1}\alpha)^i = \big(\frac1{\ell_c}\sum_j\alpha^j\lambda^j - \sum_{j\le i}\alpha^j\big)\ell^i`.
     ``alpha`` is a vertex covector of shape ``(n, d)`` with zero sum (the domain

@@ -1,4 +1,4 @@
-r"""Exact geodesics of planar curves through the basic mapping (Sec. ``sec:basic``).
+r"""Exact geodesics of planar curves through the basic mapping (Section 7).
 
 Identify :math:`\mathbb R^2` with :math:`\mathbb C` and write :math:`c_\theta = w^2/2`,
 :math:`w = e + i f`; a tangent vector ``h`` lifts to :math:`\delta w = h_\theta / w`.
@@ -7,7 +7,7 @@ With :math:`x = (e, f) \in L^2(d\theta)^2`, the metric :math:`G` (including its
 
 .. math:: G_c(h, h) = 4\,\frac{|\delta x|^2}{|x|^2}, \qquad \ell_c = \tfrac12|x|^2
 
-(not :math:`|\delta x|^2`, as Lemma ``lem:basic`` states; see the book's verification
+(not :math:`|\delta x|^2`, as Lemma 7.1 states; see the book's verification
 page).  With :math:`x = r\,y`, :math:`|y| = 1`, a geodesic is a product of geodesics:
 :math:`\log r` moves linearly in time and :math:`Y = \sqrt2\,[e\ f]/r` follows a geodesic
 of the Stiefel manifold of orthonormal 2-frames in :math:`L^2(d\theta)` with its embedded
@@ -18,7 +18,7 @@ metric (Edelman, Arias, Smith 1998, eq. 2.14):
 
 The curve is :math:`c(t) = \Phi(x(t)) = \frac12\int_0^\theta w(t)^2\,d\theta` minus its mean.
 For a polygon ``w`` is constant on each edge and so is the whole formula: the geodesic of
-Thm ``thm:g:geo`` in closed form, O(n) per time (2x2 and 4x4 matrix exponentials).  For a
+Theorem 4.8 in closed form, O(n) per time (2x2 and 4x4 matrix exponentials).  For a
 smooth curve, evaluated on a fine grid with spectral differentiation and integration, it
 is the exact continuous geodesic, the reference of :mod:`curvelib.convergence`.
 """
@@ -62,7 +62,7 @@ def _lift_velocity(c, h, w):
 
 
 def lift(c) -> np.ndarray:
-    r"""The lift :math:`w = \sqrt{2 c_\theta}` of a planar polygon (Lemma ``lem:basic``), shape ``(n,)``.
+    r"""The lift :math:`w = \sqrt{2 c_\theta}` of a planar polygon (Lemma 7.1), shape ``(n,)``.
 
     ``w[i]`` is the (principal) square root of :math:`2(c^{i+1}-c^i)/\Delta\theta` on edge ``i``,
     :math:`\Delta\theta = 2\pi/n`; any choice of signs per edge lifts the same curve.
@@ -151,7 +151,7 @@ class PlanarGeodesic:
 
 
 def exact_planar_geodesic(c0, u0, t, *, collapse_tol: float = 1e-8, scale_invariant: bool = True) -> PlanarGeodesic:
-    r"""The geodesic of :math:`G` from a planar polygon in closed form (Sec. ``sec:basic``, module docstring).
+    r"""The geodesic of :math:`G` from a planar polygon in closed form (Section 7, module docstring).
 
     Parameters
     ----------
@@ -173,6 +173,20 @@ def exact_planar_geodesic(c0, u0, t, *, collapse_tol: float = 1e-8, scale_invari
     PlanarGeodesic
         ``c`` has shape ``(T', n, 2)`` with ``T' <= T`` (all times if completed); it agrees
         with :func:`curvelib.shoot` to the solver's tolerance.  O(n) per time.
+
+    Examples
+    --------
+    The closed form agrees with the solution of the geodesic equation:
+
+    >>> import numpy as np
+    >>> import curvelib as cl
+    >>> rng = np.random.default_rng(5)
+    >>> c0 = np.stack([np.cos(np.arange(7)), np.sin(np.arange(7) * 2.0)], 1) + 0.1 * rng.normal(size=(7, 2))
+    >>> u0 = 0.3 * rng.normal(size=(7, 2))
+    >>> t = np.linspace(0, 0.5, 3)
+    >>> exact = cl.exact_planar_geodesic(c0, u0, t)
+    >>> exact.status, bool(np.allclose(exact.c, cl.shoot(c0, u0, t).c, atol=1e-8))
+    ('completed', True)
     """
     c0 = _planar(c0, "c0")
     u0 = as_vertex_field(u0, c0.shape, "u0")
@@ -262,7 +276,7 @@ class SmoothGeodesic:
 
 
 def exact_smooth_geodesic(curve, velocity, t, m: int = 2**14) -> SmoothGeodesic:
-    r"""The exact geodesic of :math:`G` from a smooth closed planar curve (Sec. ``sec:basic``).
+    r"""The exact geodesic of :math:`G` from a smooth closed planar curve (Section 7).
 
     Samples ``curve`` and ``velocity`` on ``m`` grid points, differentiates them
     spectrally, lifts :math:`w = \sqrt{2c_\theta}` with a continuous branch (the products

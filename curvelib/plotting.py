@@ -2,9 +2,9 @@
 
 - :func:`plot_polygon`: a closed polygon with vertex markers and orientation arrows.
 - :func:`plot_snapshots`: snapshots along a geodesic, one panel per time (the layout of
-  the paper's Figs. ``fig:selfintersection`` and ``fig:selfintersection4``).
+  the paper's Figure 1 and Figure 2).
 - :func:`plot_momenta`: the point masses :math:`\\alpha^i` of the momentum, drawn at
-  the vertices (Cor. ``cor:s:soliton``).
+  the vertices (Corollary 4.7).
 - :func:`animate`: a :class:`matplotlib.animation.FuncAnimation` of one or several
   geodesics side by side; embed it in HTML with ``anim.to_jshtml()`` (no ffmpeg).
 

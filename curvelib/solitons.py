@@ -1,10 +1,10 @@
-r"""Momenta of polygons are sums of point masses (Lemma ``lem:s:mom``, Cor. ``cor:s:soliton``).
+r"""Momenta of polygons are sums of point masses (Lemma 4.6, Corollary 4.7).
 
 For a piecewise linear velocity ``h`` on a polygon ``c``, the momentum
 :math:`\check G_c(h) = -\frac1{\ell_c}D_s^2(h\,ds)` is the distribution
 :math:`\sum_i\langle\alpha^i,\delta_{\theta^i}\rangle` with :math:`\alpha = ` ``momentum(c, h)``.
 :func:`pair_momentum` evaluates :math:`\check G_c(h)(k) = G_c(h, k)` for a *smooth* test
-field ``k`` from the integral of Def. ``def:m:metric`` by Gauss-Legendre quadrature on
+field ``k`` from the integral of Definition 2.4 by Gauss-Legendre quadrature on
 each edge, independently of the point-mass formula, so that the two can be compared.
 """
 
@@ -20,12 +20,12 @@ __all__ = ["grid", "point_masses", "pair_momentum", "random_trig_field"]
 
 
 def grid(n: int) -> np.ndarray:
-    r"""The uniform grid :math:`\theta^i = 2\pi i/n`, ``i = 0, ..., n - 1`` (Def. ``def:p:piecewise``)."""
+    r"""The uniform grid :math:`\theta^i = 2\pi i/n`, ``i = 0, ..., n - 1`` (Definition 3.1)."""
     return 2 * np.pi * np.arange(n) / n
 
 
 def point_masses(c, h):
-    r"""Positions and weights of the point masses of the momentum (Cor. ``cor:s:soliton``).
+    r"""Positions and weights of the point masses of the momentum (Corollary 4.7).
 
     Returns
     -------

@@ -1,4 +1,4 @@
-r"""Winding numbers and self-intersections of polygons (Example ``ex:selfintersection``).
+r"""Winding numbers and self-intersections of polygons (Example 4.9).
 
 All functions accept a single polygon ``(n, d)``; :func:`self_intersections` and
 :func:`min_nonadjacent_distance` also accept a whole sampled geodesic ``(T, n, d)``.
@@ -28,6 +28,13 @@ def winding_number(c, point=(0.0, 0.0)) -> int:
     Returns
     -------
     int
+
+    Examples
+    --------
+    >>> import curvelib as cl
+    >>> square = [[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]]
+    >>> cl.winding_number(square, [0.0, 0.0]), cl.winding_number(square[::-1], [0.0, 0.0]), cl.winding_number(square, [5.0, 0.0])
+    (1, -1, 0)
     """
     c = as_polygon(c, check_edges=False)
     if c.shape[1] != 2:
@@ -49,7 +56,7 @@ def turning_number(c) -> int:
 
     The sum of the signed exterior angles divided by :math:`2\pi`.  Undefined (a
     ``ValueError``) where an edge folds back onto the previous one (exterior angle
-    :math:`\pm\pi`), as at the self-intersection times of Example ``ex:selfintersection``.
+    :math:`\pm\pi`), as at the self-intersection times of Example 4.9.
     """
     c = as_polygon(c)
     if c.shape[1] != 2:
@@ -161,7 +168,7 @@ def _validate_path(c) -> np.ndarray:
 
 
 def close_far_pair(c, min_gap=None):
-    r"""The two vertices closest in space among those far apart along the curve (Remark ``rem:l:interpretation``).
+    r"""The two vertices closest in space among those far apart along the curve (Remark 6.4).
 
     Parameters
     ----------

@@ -1,4 +1,4 @@
-r"""The :math:`H^1` metric *without* the :math:`1/\ell_c` factor, for the last remark of Sec. ``sec:basic``.
+r"""The :math:`H^1` metric *without* the :math:`1/\ell_c` factor, for the last remark of Section 7.
 
 .. math:: \tilde G_c(h, k) = \int_{S^1}\langle D_s h, D_s k\rangle\,ds = \ell_c\,G_c(h, k)
           = \sum_i \frac{\langle h^{i+1}-h^i, k^{i+1}-k^i\rangle}{\ell^i}
@@ -47,7 +47,7 @@ def _acceleration(c, u):
 def unscaled_geodesic_acceleration(c, u) -> np.ndarray:
     r"""Acceleration of a geodesic of :math:`\tilde G` through the polygon ``c`` with velocity ``u`` (both ``(n, d)``, mean zero).
 
-    Returns the mean-zero ``(n, d)`` array; O(n).  Unlike Thm ``thm:g:geo`` for :math:`G`, it does
+    Returns the mean-zero ``(n, d)`` array; O(n).  Unlike Theorem 4.8 for :math:`G`, it does
     not depend on the position of the centroid.
     """
     c = as_polygon(c)

@@ -225,7 +225,7 @@ class KernelExplorer(_Explorer):
 
 
 class ConvergenceExplorer(_Explorer):
-    """The geodesic of an ``n``-point interpolant overlaid on the exact planar geodesic (Sec. ``sec:basic``).
+    """The geodesic of an ``n``-point interpolant overlaid on the exact planar geodesic (Section 7).
 
     Parameters
     ----------

@@ -38,3 +38,8 @@ def vertex_fields(shape):
 
 def lengths(c):
     return np.linalg.norm(np.roll(c, -1, axis=0) - c, axis=1)
+
+
+def time_derivative(x, dt):
+    """Fourth-order central difference along axis 0 of samples at spacing ``dt``; values at x[2:-2]."""
+    return (x[:-4] - 8 * x[1:-3] + 8 * x[3:-1] - x[4:]) / (12 * dt)

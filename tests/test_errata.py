@@ -11,7 +11,7 @@ import curvelib as cl
 
 
 def test_extended_cometric_pairs_alpha_with_beta(rng):
-    """Lemma h:extended_cometric prints <alpha^i, alpha^j>; the bilinear form needs <alpha^i, beta^j>."""
+    """Lemma 5.4 prints <alpha^i, alpha^j>; the bilinear form needs <alpha^i, beta^j>."""
     c = random_polygon(rng, 7, 2)
     alpha, beta = rng.normal(size=(2, 7, 2))
     K = cl.extended_cometric(c)

@@ -1,4 +1,4 @@
-"""curvelib.examples: the paper's initial conditions and subdivision (Thm s:totally)."""
+"""curvelib.examples: the paper's initial conditions and subdivision (Theorem 4.1)."""
 
 import numpy as np
 import pytest
@@ -54,7 +54,7 @@ def test_subdivide_bad_k(k, exc):
 
 @pytest.mark.parametrize("d,k", [(2, 2), (3, 3)])
 def test_total_geodesy_random_polygon(rng, d, k):
-    """Thm s:totally: the geodesic of the subdivided initial condition is the subdivided geodesic."""
+    """Theorem 4.1: the geodesic of the subdivided initial condition is the subdivided geodesic."""
     c0 = random_polygon(rng, 5, d)
     u0 = 0.6 * cl.pi_1(rng.normal(size=(5, d)))
     t = np.linspace(0, 1, 6)

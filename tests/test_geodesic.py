@@ -4,7 +4,7 @@ import warnings
 
 import numpy as np
 import pytest
-from support import dense_momentum_matrix, random_polygon
+from support import dense_momentum_matrix, random_polygon, time_derivative
 
 import curvelib as cl
 
@@ -56,15 +56,15 @@ def geodesic(request, rng):
     d = request.param
     c0 = random_polygon(rng, 9, d)
     u0 = 0.5 * cl.pi_1(rng.normal(size=(9, d)))
-    t = np.linspace(0, 1.0, 41)
+    t = np.linspace(0, 1.0, 201)
     return cl.shoot(c0, u0, t), c0, u0
 
 
 def test_shoot_completes_and_shapes(geodesic):
     res, c0, _ = geodesic
     assert res.status == "completed" and res.success
-    assert res.c.shape == (41,) + c0.shape == res.u.shape
-    assert res.t.shape == (41,) and res.energy.shape == (41,)
+    assert res.c.shape == (201,) + c0.shape == res.u.shape
+    assert res.t.shape == (201,) and res.energy.shape == (201,)
     assert res.nfev > 0 and res.t_stop == res.t[-1]
     np.testing.assert_allclose(res.c.mean(axis=1), 0, atol=1e-12)
 
@@ -73,11 +73,10 @@ def test_shoot_is_a_solution(geodesic):
     """c_t = u and u_t = Gamma(u, u) along the output, checked by finite differences in time."""
     res, _, _ = geodesic
     dt = res.t[1] - res.t[0]
-    dc = (res.c[2:] - res.c[:-2]) / (2 * dt)
-    np.testing.assert_allclose(dc, res.u[1:-1], atol=5e-3 * np.abs(res.u).max())
-    du = (res.u[2:] - res.u[:-2]) / (2 * dt)
-    acc = np.array([cl.geodesic_acceleration(c, u) for c, u in zip(res.c[1:-1], res.u[1:-1])])
-    np.testing.assert_allclose(du, acc, atol=5e-3 * np.abs(acc).max())
+    # 4th-order differences at dt = 0.005: truncation error ~1e-9 relative, far below a wrong term's effect
+    np.testing.assert_allclose(time_derivative(res.c, dt), res.u[2:-2], atol=1e-7 * np.abs(res.u).max())
+    acc = np.array([cl.geodesic_acceleration(c, u) for c, u in zip(res.c[2:-2], res.u[2:-2])])
+    np.testing.assert_allclose(time_derivative(res.u, dt), acc, atol=1e-7 * np.abs(acc).max())
 
 
 def test_shoot_conservation_laws(geodesic):
@@ -85,8 +84,8 @@ def test_shoot_conservation_laws(geodesic):
     E = res.energy
     np.testing.assert_allclose(E, E[0], rtol=1e-9)
     # the energy reported, against u^T M u with M the dense momentum matrix from the definition
-    dense = [np.sum(u * (dense_momentum_matrix(c) @ u)) for c, u in zip(res.c[::10], res.u[::10])]
-    np.testing.assert_allclose(E[::10], dense, rtol=1e-12)
+    dense = [np.sum(u * (dense_momentum_matrix(c) @ u)) for c, u in zip(res.c[::50], res.u[::50])]
+    np.testing.assert_allclose(E[::50], dense, rtol=1e-12)
     L = cl.angular_momentum(res.c, res.u)
     np.testing.assert_allclose(L - L[0], 0, atol=1e-9 * np.abs(L).max())
     np.testing.assert_allclose(cl.linear_momentum(res.c, res.u), 0, atol=1e-12)

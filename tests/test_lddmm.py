@@ -1,7 +1,8 @@
-"""Gaussian landmark LDDMM (Lemma l:cometrics): kernel, exact gradient, conversions, shooting."""
+"""Gaussian landmark LDDMM (Lemma 6.3): kernel, exact gradient, conversions, shooting."""
 
 import numpy as np
 import pytest
+from support import time_derivative
 
 import curvelib as cl
 
@@ -57,17 +58,19 @@ def test_momentum_from_velocity(landmarks):
 
 def test_shoot_conserves_hamiltonian_and_solves_the_equations(landmarks):
     q, p = landmarks
-    t = np.linspace(0, 1, 21)
+    t = np.linspace(0, 1, 201)
     res = cl.lddmm_shoot(q, 0.5 * p, t, sigma=1.0)
-    assert res.status == "completed" and res.q.shape == (21, 6, 2)
+    assert res.status == "completed" and res.q.shape == (201, 6, 2)
     np.testing.assert_allclose(res.hamiltonian, res.hamiltonian[0], rtol=1e-9)
     # linear momentum sum p is conserved (translation invariance)
     np.testing.assert_allclose(res.p.sum(axis=1) - res.p[0].sum(axis=0), 0, atol=1e-9)
     dt = t[1] - t[0]
-    dq = (res.q[2:] - res.q[:-2]) / (2 * dt)
-    vel = np.array([cl.gaussian_kernel(qq) @ pp for qq, pp in zip(res.q[1:-1], res.p[1:-1])])
-    np.testing.assert_allclose(dq, vel, atol=1e-2 * np.abs(vel).max())
-    assert cl.min_pairwise_distance(res.q).shape == (21,)
+    # q_t = K(q) p and p_t = -dH/dq, by 4th-order differences (truncation ~1e-9 relative)
+    vel = np.array([cl.gaussian_kernel(qq) @ pp for qq, pp in zip(res.q[2:-2], res.p[2:-2])])
+    np.testing.assert_allclose(time_derivative(res.q, dt), vel, atol=1e-7 * np.abs(vel).max())
+    force = np.array([cl.lddmm_gradient(qq, pp)[0] for qq, pp in zip(res.q[2:-2], res.p[2:-2])])
+    np.testing.assert_allclose(time_derivative(res.p, dt), -force, atol=1e-7 * np.abs(force).max())
+    assert cl.min_pairwise_distance(res.q).shape == (201,)
 
 
 @pytest.mark.parametrize("sigma, exc", [(0.0, ValueError), (-1.0, ValueError), (np.inf, ValueError),

@@ -1,4 +1,4 @@
-"""Thm p:metric, Thm p:cometric, Lemma h:extended_cometric and Lemma h:pseudo."""
+"""Theorem 3.5, Theorem 3.5, Lemma 5.4 and Lemma 5.2."""
 
 import numpy as np
 import pytest
@@ -51,7 +51,7 @@ def test_cometric_checks_its_domain(rng):
 
 @pytest.mark.parametrize("n,d", SHAPES)
 def test_extended_cometric_is_pseudo_inverse(rng, n, d):
-    """Lemma h:pseudo and Lemma h:extended_cometric against numpy.linalg.pinv."""
+    """Lemma 5.2 and Lemma 5.4 against numpy.linalg.pinv."""
     c = random_polygon(rng, n, d)
     K = cl.extended_cometric(c)
     G = dense_momentum_matrix(c)

@@ -1,4 +1,4 @@
-"""Lemma p:Ds2: each O(n) operator against a dense matrix built from its definition."""
+"""Lemma 3.4: each O(n) operator against a dense matrix built from its definition."""
 
 import numpy as np
 import pytest

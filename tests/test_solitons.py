@@ -1,4 +1,4 @@
-"""Lemma s:mom / Cor. s:soliton: the momentum of a piecewise linear velocity is a sum of point masses."""
+"""Lemma 4.6 / Corollary 4.7: the momentum of a piecewise linear velocity is a sum of point masses."""
 
 import numpy as np
 import pytest

@@ -37,19 +37,19 @@ def _lengths(c):
 
 
 def dense_d_s(c):
-    """:math:`D_s` of Lemma ``lem:p:Ds2`` as a dense ``(n, n)`` matrix: ``diag(1/ell) D``."""
+    """:math:`D_s` of Lemma 3.4 as a dense ``(n, n)`` matrix: ``diag(1/ell) D``."""
     return np.diag(1 / _lengths(c)) @ difference_matrix(len(c))
 
 
 def dense_momentum_matrix(c):
-    """Scalar ``(n, n)`` matrix ``M`` with :math:`G_c(h, k) = \\sum_{coords} h^T M k` (Def. ``def:m:metric``)."""
+    """Scalar ``(n, n)`` matrix ``M`` with :math:`G_c(h, k) = \\sum_{coords} h^T M k` (Definition 2.4)."""
     ell = _lengths(c)
     D = difference_matrix(len(c))
     return D.T @ np.diag(1 / ell) @ D / ell.sum()
 
 
 def dense_cometric_weights(c):
-    r""":math:`\lambda^1\lambda^{\max(i,j)} - \lambda^i\lambda^j` of Thm ``thm:p:cometric`` by an explicit double loop."""
+    r""":math:`\lambda^1\lambda^{\max(i,j)} - \lambda^i\lambda^j` of Theorem 3.5 by an explicit double loop."""
     ell = _lengths(c)
     n = len(c)
     lam = np.array([ell[i:].sum() for i in range(n)])
@@ -75,10 +75,10 @@ def mass_matrix(n):
 
 
 def penrose_residuals(c):
-    r"""Residuals of the Penrose conditions of Lemma ``lem:h:pseudo`` for the polygon ``c``.
+    r"""Residuals of the Penrose conditions of Lemma 5.2 for the polygon ``c``.
 
     ``G`` is the dense momentum matrix (from the definition), ``K`` the closed formula of
-    Lemma ``lem:h:extended_cometric``; adjoints are Euclidean and, for the :math:`L^2(d\theta)`
+    Lemma 5.4; adjoints are Euclidean and, for the :math:`L^2(d\theta)`
     product on :math:`\mathcal P^1` with Gram matrix ``W``, ``W^-1 X^T W``.  Returns a dict of
     largest absolute residuals, relative to ``max|K| max|G|``.
     """
@@ -94,7 +94,7 @@ def penrose_residuals(c):
 
 
 def extended_cometric_steps(c):
-    r"""Relative residuals of the four steps in the proof of Lemma ``lem:h:extended_cometric``.
+    r"""Relative residuals of the four steps in the proof of Lemma 5.4.
 
     With :math:`\lambda^i = \sum_{j\ge i}\ell^j`, :math:`\kappa^i = \sum_{j\ge i} j\ell^j` and
     :math:`W_{ij} = \lambda^1\lambda^{\max(i,j)} - \lambda^i\lambda^j` (1-based): Step 1
@@ -121,7 +121,7 @@ def extended_cometric_steps(c):
 def hamiltonian_hessian(q):
     r"""The full ``(nd, nd)`` extended cometric as the Hessian in :math:`\alpha` of the O(n) Hamiltonian.
 
-    Independent of the closed formula of Lemma ``lem:h:extended_cometric``: :math:`H` is quadratic,
+    Independent of the closed formula of Lemma 5.4: :math:`H` is quadratic,
     so the polarization :math:`H(e_a + e_b) - H(e_a) - H(e_b)` is its Hessian exactly.
     """
     n, d = np.shape(q)
