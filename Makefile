@@ -8,6 +8,9 @@ BIN      := $(VENV)/bin
 STAMP    := $(VENV)/.installed
 CHROMIUM ?= /usr/bin/chromium
 PORT     ?= 8000
+# The pins of constraints.txt are for Python 3.11 (CI's); `make check CONSTRAINTS=` installs the newest
+# versions the other supported Pythons allow (the workflow does so for 3.10 and 3.13).
+CONSTRAINTS ?= -c constraints.txt
 
 .PHONY: help book test check lint verify browser serve lab bench clean
 
@@ -34,7 +37,7 @@ help:
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check -c constraints.txt -e ".[book,test]"
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check $(CONSTRAINTS) -e ".[book,test]"
 	@touch $(STAMP)
 
 $(VERIFY): $(STAMP) $(SOURCES)

@@ -1,5 +1,6 @@
-# Mirrors .ci/run (make test: book build + every test) and publishes _build/html to GitHub Pages
-# from the main branch.  Least privilege: read-only by default; only the deploy job may write Pages.
+# `make check` and `make lint` on the oldest and newest supported Python; the full `make test`
+# (as .ci/run: book build + every test) on 3.11; publishes _build/html to GitHub Pages from main.
+# Least privilege: read-only by default; only the deploy job may write Pages.
 name: book
 
 on:
@@ -16,6 +17,25 @@ concurrency:
   cancel-in-progress: true
 
 jobs:
+  # The fast loop (unit tests, doctests, the ledger) and the lint, on the oldest and newest
+  # supported Python, with the newest dependencies each allows.
+  check:
+    runs-on: ubuntu-latest
+    timeout-minutes: 20
+    strategy:
+      fail-fast: false
+      matrix:
+        python-version: ["3.10", "3.13"]
+    steps:
+      - uses: actions/checkout@v4
+      - uses: actions/setup-python@v5
+        with:
+          python-version: ${{ matrix.python-version }}
+      - name: Unit tests, doctests and the ledger
+        run: make check CONSTRAINTS=
+      - name: Lint
+        run: make lint CONSTRAINTS=
+
   test:
     runs-on: ubuntu-latest
     timeout-minutes: 60
