@@ -25,10 +25,10 @@ bibtex_bibfiles:
   - book/references.bib
 
 # Where the book is published.  Set repository.url (and branch) here, in this one place,
-# when you publish: the repository button, the launch buttons (Binder, Colab) and the
-# GitHub Pages workflow read it.  See README.md, "Publishing".
+# when you publish: the repository button and the launch buttons (Binder, Colab) read it.
+# While it is empty the book shows neither (book/_ext/book_assets.py).  See README.md, "Publishing".
 repository:
-  url: https://github.com/your-account/curvelib
+  url: ""
   branch: main
   path_to_book: ""
 
@@ -54,6 +54,8 @@ sphinx:
   config:
     nb_execution_show_tb: true
     nb_render_markdown_format: myst   # tables in Markdown outputs
+    # No widget JavaScript from a CDN: the explorers need a kernel anyway (JupyterLab, Binder).
+    nb_ipywidgets_js: {}
     napoleon_numpy_docstring: true
     napoleon_google_docstring: false
     autodoc_member_order: bysource

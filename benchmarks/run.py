@@ -116,6 +116,13 @@ def bench_shoot(n=10**5):
     t_rhs = median_time(lambda: kernel(ccm, ucm), repeat=7)
     print(f"n = {n}, T = 1, rtol = 1e-8: {wall:.2f} s, status {res.status}, {res.nfev} rhs evaluations, "
           f"{1e3 * wall / res.nfev:.2f} ms per evaluation (acceleration alone {1e3 * t_rhs:.2f} ms)")
+    # The exact scale normalisation (powers of two) costs O(n) once per call: shoot at scale 1 and at
+    # scales 1e-300 and 1e300 (the same geodesic, scaled) should take the same time.
+    times = {}
+    for scale in (1.0, 1e-300, 1e300):
+        times[scale] = median_time(lambda s=scale: cl.shoot(s * c, s * u, [0.0, 1.0], rtol=1e-8), repeat=3)
+    print("scale normalisation: shoot at scale 1 {:.3f} s, 1e-300 {:.3f} s (ratio {:.2f}), 1e300 {:.3f} s (ratio {:.2f})"
+          .format(times[1.0], times[1e-300], times[1e-300] / times[1.0], times[1e300], times[1e300] / times[1.0]))
 
 
 def bench_planar(n=10**4):

@@ -6,7 +6,7 @@
 - :func:`plot_momenta`: the point masses :math:`\\alpha^i` of the momentum, drawn at
   the vertices (Corollary 4.7).
 - :func:`animate`: a :class:`matplotlib.animation.FuncAnimation` of one or several
-  geodesics side by side; embed it in HTML with ``anim.to_jshtml()`` (no ffmpeg).
+  geodesics side by side; embed it in HTML with :func:`jshtml` (no ffmpeg, no remote resources).
 
 A "path" argument is anything with attributes ``t`` (T,) and ``c`` (T, n, 2) (such as
 :class:`curvelib.GeodesicResult`) or a tuple ``(t, c)``.
@@ -18,7 +18,7 @@ import numpy as np
 from matplotlib import animation
 from matplotlib.figure import Figure
 
-__all__ = ["axis_limits", "plot_polygon", "update_polygon", "plot_snapshots", "plot_momenta", "animate", "path_arrays",
+__all__ = ["jshtml", "axis_limits", "plot_polygon", "update_polygon", "plot_snapshots", "plot_momenta", "animate", "path_arrays",
            "plot_convergence"]
 
 
@@ -186,7 +186,7 @@ def animate(paths, *, titles=None, frames=None, interval=60, panel_size=3.2, col
     Returns
     -------
     matplotlib.animation.FuncAnimation
-        ``anim.to_jshtml()`` gives an HTML player with play/step/scrub controls.
+        :func:`jshtml` gives an HTML player with play/step/scrub controls.
     """
     if hasattr(paths, "c") or (isinstance(paths, tuple) and len(paths) == 2 and np.ndim(paths[0]) == 1):
         paths = [paths]
@@ -250,3 +250,40 @@ def plot_convergence(studies, title=""):
         ax.set(xlabel="n", ylabel="error", title=f"{title}: {name}" if title else name)
     axes[0].legend(fontsize=8)
     return fig
+
+
+# matplotlib's player draws its buttons with Font Awesome 4 icons from a CDN stylesheet; the
+# same buttons as plain symbols need no font and no request leaves the page.
+_PLAYER_ICONS = {
+    "fa fa-fast-backward": "\u23ee", "fa fa-step-backward": "\u25c0\u2223",
+    "fa fa-play fa-flip-horizontal": "\u25c0", "fa fa-pause": "\u23f8", "fa fa-play": "\u25b6",
+    "fa fa-step-forward": "\u2223\u25b6", "fa fa-fast-forward": "\u23ed", "fa fa-minus": "\u2212",
+    "fa fa-plus": "+",
+}
+
+
+def jshtml(anim, **kwargs) -> str:
+    """``anim.to_jshtml()`` that loads nothing from the internet: the player's icons as plain symbols.
+
+    Parameters
+    ----------
+    anim : matplotlib.animation.Animation
+        For example from :func:`animate`.
+    **kwargs
+        Passed on to :meth:`~matplotlib.animation.Animation.to_jshtml`.
+
+    Returns
+    -------
+    str
+        Self-contained HTML: frames, player and controls (for ``IPython.display.HTML``).
+    """
+    import re
+
+    html = anim.to_jshtml(**kwargs)
+    html = re.sub(r'<link rel="stylesheet"\s+href="https://[^"]*font-awesome[^"]*">', "", html)
+    for icon, symbol in _PLAYER_ICONS.items():
+        html = html.replace(f'<i class="{icon}"></i>', f'<span class="anim-icon" aria-hidden="true">{symbol}</span>')
+    if "fa fa-" in html or "https://" in html:
+        raise RuntimeError("matplotlib's player changed: an icon or a remote resource is left in the HTML")
+    return html
+

@@ -6,6 +6,7 @@ import pytest
 import curvelib as cl
 from curvelib.plotting import (
     animate,
+    jshtml,
     plot_momenta,
     plot_polygon,
     plot_snapshots,
@@ -43,9 +44,12 @@ def test_animation_frames_change_and_embed():
     first = line.get_xydata().copy()
     anim._func(5)
     assert not np.allclose(first, line.get_xydata())
-    html = anim.to_jshtml()
-    assert "anim_step_forward" in html.replace("-", "_") or "Step" in html or "step" in html
+    html = jshtml(anim)
+    assert "Step" in html or "step" in html
     assert len(html) < 20e6  # matplotlib's default embed limit (MB)
+    # nothing from the internet: matplotlib's own player loads Font Awesome from a CDN
+    assert "https://" in anim.to_jshtml() and "https://" not in html and "fa fa-" not in html
+    assert html.count('class="anim-icon"') >= 9
 
 
 def test_explorer_headless():

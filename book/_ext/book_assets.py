@@ -8,6 +8,9 @@
 2. Drop duplicate inline scripts: with Jupyter Book 1, sphinx-thebe registers its
    configuration script twice (``const THEBE_JS_URL`` declared twice is a JavaScript
    error on every page).
+3. Repository and launch buttons only for a real repository: while ``repository.url`` in
+   ``_config.yml`` is empty (or still a placeholder), the book shows neither, instead of
+   buttons that lead nowhere.
 """
 
 from __future__ import annotations
@@ -24,8 +27,17 @@ def _es5_dir() -> Path:
     return Path(mathjax.__file__).resolve().parent / "static" / "mathjax" / "es5"
 
 
+PLACEHOLDER_HOSTS = ("your-account", "example.com", "example.org")
+
+
 def _config_inited(app, config):
     config.mathjax_path = MATHJAX_PATH
+    options = dict(config.html_theme_options or {})
+    url = options.get("repository_url") or ""
+    if not url or any(p in url for p in PLACEHOLDER_HOSTS):
+        options.update(repository_url="", use_repository_button=False, use_issues_button=False,
+                       use_edit_page_button=False, launch_buttons={})
+        config.html_theme_options = options
 
 
 def _copy_mathjax(app, exception):

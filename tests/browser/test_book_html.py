@@ -1,11 +1,15 @@
 """The rendered book in headless Chromium, the way a reader sees it.
 
-Every page of the table of contents loads without JavaScript errors, has no broken
-images or internal links, typesets its formulas (with the MathJax copy served by the
-book), and every animation has controls whose "step" button changes the frame.  A
-screenshot of each page is saved under ``_build/screenshots``.
+Every page of the table of contents loads without JavaScript errors and without a single
+request leaving the machine, has no broken images or internal links and no link to a
+placeholder repository, cites the paper by printed numbers (no LaTeX label in the visible
+text outside code), typesets its formulas (with the MathJax copy served by the book), and
+every animation has controls whose "step" button changes the frame.  At phone width no
+page scrolls sideways.  Screenshots of each page at 1280 px and at 390 px are saved under
+``_build/screenshots``.
 """
 
+import re
 from urllib.parse import urljoin, urlparse
 
 import pytest
@@ -21,12 +25,35 @@ def toc_pages():
     return pages
 
 
+EXTERNAL = []          # requests that tried to leave the machine, as (page, url)
+LABEL = re.compile(r"\b(?:thm|lem|cor|rem|def|ex|fig|sec|res):[A-Za-z][\w:]*")
+
+
+def _route(route):
+    if urlparse(route.request.url).hostname == "127.0.0.1" or route.request.url.startswith("data:"):
+        route.continue_()
+    else:  # CDNs, launch services, fonts: refused right away, and recorded
+        EXTERNAL.append((route.request.frame.url if route.request.frame else "?", route.request.url))
+        route.abort()
+
+
+def _context(browser, width, height):
+    context = browser.new_context(viewport={"width": width, "height": height})
+    context.route("**/*", _route)
+    return context
+
+
 @pytest.fixture(scope="module")
 def page(browser):
-    context = browser.new_context(viewport={"width": 1280, "height": 900})
-    # Only the book itself: anything else (CDNs, launch services) is refused right away.
-    context.route("**/*", lambda route: route.continue_() if urlparse(route.request.url).hostname == "127.0.0.1"
-                  else route.abort())
+    context = _context(browser, 1280, 900)
+    p = context.new_page()
+    yield p
+    context.close()
+
+
+@pytest.fixture(scope="module")
+def phone(browser):
+    context = _context(browser, 390, 844)
     p = context.new_page()
     yield p
     context.close()
@@ -68,6 +95,33 @@ def test_page(page, site, doc):
         anim.locator("button[title='Next frame'], button[onclick*='next_frame']").first.click()
         page.wait_for_function("([img, old]) => img.src !== old", arg=[frame.element_handle(), before], timeout=5000)
         assert frame.get_attribute("src") != before
+    # No placeholder repository, and the paper cited by number: no LaTeX label outside code.
+    assert not page.locator("a[href*='your-account']").count(), f"placeholder link on {doc}"
+    visible = page.evaluate("""() => { const b = document.querySelector('article') || document.body;
+        const c = b.cloneNode(true); c.querySelectorAll('pre, code, .cell_input, script, style, mjx-container')
+        .forEach(e => e.remove()); return c.innerText; }""")
+    labels = sorted(set(LABEL.findall(visible)))
+    assert not labels, f"{doc} shows LaTeX labels instead of the paper's numbers: {labels}"
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(SCREENSHOTS / f"{doc.replace('/', '_')}.png"), full_page=True)
     assert not errors, f"JavaScript errors on {doc}: {errors}"
+    leaving = [url for frame, url in EXTERNAL if doc in frame]
+    assert not leaving, f"{doc} requested resources from the internet: {leaving}"
+
+
+@pytest.mark.parametrize("doc", toc_pages())
+def test_page_at_phone_width(phone, site, doc):
+    """At 390 px the page itself never scrolls sideways (wide tables and outputs scroll inside their box)."""
+    phone.goto(f"{site}/{doc}.html", wait_until="load")
+    overflow = phone.evaluate("document.documentElement.scrollWidth - document.documentElement.clientWidth")
+    SCREENSHOTS.mkdir(parents=True, exist_ok=True)
+    phone.screenshot(path=str(SCREENSHOTS / f"phone_{doc.replace('/', '_')}.png"), full_page=False)
+    assert overflow <= 1, f"{doc} scrolls sideways by {overflow} px at phone width"
+
+
+def test_ledger_fits_its_column(page, site):
+    """The ledger's table is no wider than the content column at 1280 px."""
+    page.goto(f"{site}/book/ledger.html", wait_until="load")
+    widths = page.evaluate("""() => { const col = document.querySelector('article, .bd-article, main');
+        return [col.clientWidth, Math.max(...Array.from(col.querySelectorAll('table')).map(t => t.scrollWidth))]; }""")
+    assert widths[1] <= widths[0] + 1, f"the ledger's table is {widths[1]} px wide in a {widths[0]} px column"
