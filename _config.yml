@@ -33,7 +33,7 @@ repository:
   path_to_book: ""
 
 html:
-  use_repository_button: true
+  use_repository_button: false   # book/_ext/book_assets.py turns it on once repository.url is set
   use_issues_button: false
   use_edit_page_button: false
   home_page_in_navbar: true
@@ -55,7 +55,9 @@ sphinx:
     nb_execution_show_tb: true
     nb_render_markdown_format: myst   # tables in Markdown outputs
     # No widget JavaScript from a CDN: the explorers need a kernel anyway (JupyterLab, Binder).
+    # Their outputs also carry an SVG of the first view, which the static page shows instead.
     nb_ipywidgets_js: {}
+    nb_mime_priority_overrides: [["html", "application/vnd.jupyter.widget-view+json", null]]
     napoleon_numpy_docstring: true
     napoleon_google_docstring: false
     autodoc_member_order: bysource
@@ -66,3 +68,7 @@ sphinx:
     html_css_files: [custom.css]
     math_numfig: true
     numfig: true
+    # The book's own figures are numbered per chapter and labelled as the book's, so that they
+    # cannot be mistaken for the paper's Figures 1-4 (or its equations (1), (2) for ours).
+    numfig_secnum_depth: 1
+    numfig_format: {figure: "Book figure %s", table: "Book table %s", code-block: "Listing %s", section: "Section %s"}

@@ -3,20 +3,25 @@ format: jb-book
 root: book/intro
 parts:
   - caption: Polygons (Sections 2 and 3)
+    numbered: true
     chapters:
       - file: book/polygons
   - caption: Solitons (Sections 4 and 7)
+    numbered: true
     chapters:
       - file: book/self_intersection
       - file: book/convergence
   - caption: Hamiltonian perspective (Section 5)
+    numbered: true
     chapters:
       - file: book/hamiltonian
   - caption: Landmark spaces (Section 6)
+    numbered: true
     chapters:
       - file: book/kernels
       - file: book/lddmm
   - caption: Verification
+    numbered: true
     chapters:
       - file: book/errata
       - file: book/ledger

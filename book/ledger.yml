@@ -12,26 +12,26 @@
 # `python -m curvelib.verification [--mutants]` runs it; book/ledger.ipynb renders it.
 rows:
   - paper: [Lemma 2.7, Lemma 3.2]
-    statement: D_s^{-1} inverts D_s between the mean-zero spaces (discrete form)
+    statement: '$D_s^{-1}$ inverts $D_s$ between the mean-zero spaces (discrete form)'
     check: operators
     tests: [tests/test_operators.py::test_d_s_inverse_is_inverse_on_its_domain]
     chapter: polygons
     mutants: [Ds^-1-off-by-one]
   - paper: [Lemma 3.4]
-    statement: O(n) formulas for D_s, D_s^{-1}, pi_0, pi_1, D_s^*, (D_s^*)^{-1}
+    statement: '$O(n)$ formulas for $D_s$, $D_s^{-1}$, $\pi_0$, $\pi_1$, $D_s^*$, $(D_s^*)^{-1}$'
     check: operators
     tests: [tests/test_operators.py::test_d_s_inverse_is_inverse_on_its_domain,
             tests/test_operators.py::test_d_s_adjoint_inverse, tests/test_operators.py::test_pi_0_is_ds_orthogonal_projection]
     chapter: polygons
     mutants: [Ds^-1-off-by-one, Ds*-wrong-neighbour, pi0-arithmetic-mean]
   - paper: [Lemma 2.5]
-    statement: G is non-degenerate on mean-zero velocities (its kernel is the constants)
+    statement: '$G$ is non-degenerate on mean-zero velocities (its kernel is the constants)'
     check: nondegenerate
     tests: [tests/test_metric.py::test_metric_and_momentum_against_dense]
     chapter: polygons
     mutants: [momentum-1/length, Ds*-wrong-neighbour]
   - paper: [Remark 2.6]
-    statement: G is invariant under reparametrizations and scalings
+    statement: '$G$ is invariant under reparametrizations and scalings'
     check: invariance
     tests: [tests/test_invariance.py::test_metric_invariances]
     chapter: polygons
@@ -44,7 +44,7 @@ rows:
     chapter: polygons
     mutants: [metric-1/length, momentum-1/length, lemma54-printed-pairing]
   - paper: [Lemma B.1, Lemma B.2]
-    statement: momentum (1/L) D_s^*(D_s h ds); cometric through (D_s^*)^{-1}
+    statement: 'momentum $\frac1{\ell_c} D_s^*(D_s h\,ds)$; cometric through $(D_s^*)^{-1}$'
     check: appendix_b
     tests: [tests/test_metric.py::test_velocity_inverts_momentum]
     chapter: polygons
@@ -111,19 +111,19 @@ rows:
     chapter: convergence
     mutants: [thm28-Dsu2-term, radial-rate-x2]
   - paper: [Remark 4.10]
-    statement: geodesics of piecewise linear interpolants converge in W^{1,inf} at rate O(1/n)
+    statement: 'geodesics of piecewise linear interpolants converge in $W^{1,\infty}$ at rate $O(1/n)$'
     check: convergence_remark
     tests: [tests/test_planar.py::test_observed_convergence_rates]
     chapter: convergence
     mutants: [acceleration-x1.03]
   - paper: [Lemma 5.2]
-    statement: K_c is the Moore-Penrose pseudo-inverse of G_c
+    statement: '$K_c$ is the Moore-Penrose pseudo-inverse of $G_c$'
     check: pseudo_inverse
     tests: [tests/test_metric.py::test_extended_cometric_is_pseudo_inverse]
     chapter: hamiltonian
     mutants: [lemma54-constant-term, lemma54-kappa-term]
   - paper: [Theorem 5.3]
-    statement: Hamilton's equations on P^1 give the geodesics; only the zero-sum part of alpha(0) matters
+    statement: "Hamilton's equations on $\\mathcal P^1$ give the geodesics; only the zero-sum part of $\\alpha(0)$ matters"
     check: hamiltonian_theorem
     tests: [tests/test_hamiltonian.py::test_hamiltonian_flow_is_the_geodesic]
     chapter: hamiltonian
@@ -135,33 +135,33 @@ rows:
     chapter: hamiltonian
     mutants: [thm48-Gcu-term]
   - paper: [Lemma 5.4]
-    statement: closed formula for K_ij (printed with <alpha^i, alpha^j>)
+    statement: 'closed formula for $K_{ij}$ (printed with $\langle\alpha^i, \alpha^j\rangle$)'
     check: extended_cometric
     expect: holds after correction
     tests: [tests/test_errata.py::test_extended_cometric_pairs_alpha_with_beta]
     chapter: errata
     mutants: [lemma54-kappa-term]
   - paper: [Lemma 5.4 (proof)]
-    statement: Steps 1-4 of the proof (Step 3 printed with lambda^k)
+    statement: 'Steps 1-4 of the proof (Step 3 printed with $\lambda^k$)'
     check: extended_cometric_steps
     expect: holds after correction
     tests: [tests/test_errata.py::test_step_3_of_the_proof_needs_ell_not_lambda]
     chapter: errata
     mutants: [lemma54-step3-lambda]
   - paper: [Lemma 6.3]
-    statement: the extended H^1 cometric on landmarks is K(q) kron I_d
+    statement: 'the extended $H^1$ cometric on landmarks is $K(q)\otimes I_d$'
     check: landmark_cometric
     tests: [tests/test_hamiltonian.py::test_hamiltonian_matches_dense_extended_cometric]
     chapter: kernels
     mutants: [lemma54-constant-term]
   - paper: [Remark 6.4]
-    statement: H^1 weights depend only on edge lengths, Gaussian weights on distances
+    statement: '$H^1$ weights depend only on edge lengths, Gaussian weights on distances'
     check: interpretation
     tests: [tests/test_lddmm.py::test_equilateral_polygon_has_equal_edges]
     chapter: kernels
     mutants: [lemma54-kappa-term]
   - paper: [Figure 3]
-    statement: H^1 against Gaussian kernel weights at a folded landmark
+    statement: '$H^1$ against Gaussian kernel weights at a folded landmark'
     check: fig_kernels3
     expect: reproduced figure
     tests: [tests/test_lddmm.py::test_kernel_definition]
@@ -175,14 +175,14 @@ rows:
     chapter: lddmm
     mutants: [lddmm-gradient-sign]
   - paper: [Lemma 7.1]
-    statement: the basic mapping is a local isometry onto the curves with the metric G
+    statement: 'the basic mapping is a local isometry onto the curves with the metric $G$'
     check: basic_mapping
     expect: holds after correction
     tests: [tests/test_errata.py::test_basic_mapping_is_not_an_isometry_for_G]
     chapter: errata
     mutants: [lift-velocity-factor-2]
   - paper: [Corollary 7.2]
-    statement: (i) geodesics on S project to geodesics of G; (ii) Phi is a local isometry from the Stiefel manifold
+    statement: '(i) geodesics on $S$ project to geodesics of $G$; (ii) $\Phi$ is a local isometry from the Stiefel manifold'
     check: corollary_basic
     expect: holds after correction
     tests: [tests/test_errata.py::test_corollary_7_2_holds_for_the_metric_without_1_over_length]

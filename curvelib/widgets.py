@@ -14,6 +14,8 @@ artists (this is how the tests drive them).
 
 from __future__ import annotations
 
+import io
+
 import ipywidgets as widgets
 import numpy as np
 from IPython.display import display
@@ -54,8 +56,19 @@ class _Explorer:
         """The explorer as one ipywidgets box (sliders above the figure)."""
         return widgets.VBox([widgets.HBox(self.params), self.status, self.output])
 
+    def preview_svg(self) -> str:
+        """The explorer's current view as an SVG image (what the static page shows)."""
+        buffer = io.StringIO()
+        self.figure.savefig(buffer, format="svg")
+        return buffer.getvalue()
+
     def _ipython_display_(self):
-        display(self.widget)
+        # One output with two representations: JupyterLab renders the live widget; a static
+        # renderer without a widget manager (the book, where the widget view is ranked last)
+        # shows the SVG of the first view instead of an empty box.
+        bundle = self.widget._repr_mimebundle_()
+        bundle["image/svg+xml"] = self.preview_svg()
+        display(bundle, raw=True)
 
     def _show(self):
         self.output.clear_output(wait=True)

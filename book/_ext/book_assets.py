@@ -11,12 +11,23 @@
 3. Repository and launch buttons only for a real repository: while ``repository.url`` in
    ``_config.yml`` is empty (or still a placeholder), the book shows neither, instead of
    buttons that lead nowhere.
+4. The role ``{paper}`label``` cites the paper by the number the PDF prints (``{paper}`thm:g:geo```
+   renders "Theorem 4.8"), from the table ``book/paper_numbers.yml``.
+5. The substitution ``{{ ledger_summary }}``: a sentence summarising the verification ledger,
+   computed from this build's results (``_build/verification.json`` when it belongs to the
+   current sources, otherwise by running the ledger).
 """
 
 from __future__ import annotations
 
+import json
 import shutil
 from pathlib import Path
+
+import yaml
+from docutils import nodes
+
+BOOK = Path(__file__).resolve().parents[1]
 
 MATHJAX_PATH = "mathjax/tex-chtml.js"
 
@@ -37,7 +48,9 @@ def _config_inited(app, config):
     if not url or any(p in url for p in PLACEHOLDER_HOSTS):
         options.update(repository_url="", use_repository_button=False, use_issues_button=False,
                        use_edit_page_button=False, launch_buttons={})
-        config.html_theme_options = options
+    else:  # a real repository: its button and the launch buttons of _config.yml
+        options.update(use_repository_button=True)
+    config.html_theme_options = options
 
 
 def _copy_mathjax(app, exception):
@@ -61,7 +74,50 @@ def _dedupe_scripts(app, pagename, templatename, context, doctree):
     context["script_files"] = unique
 
 
+def paper_numbers() -> dict:
+    table = yaml.safe_load((BOOK / "paper_numbers.yml").read_text())
+    return {**table["labels"], **table.get("parts", {})}
+
+
+def _paper_role(name, rawtext, text, lineno, inliner, options=None, content=None):
+    numbers = paper_numbers()
+    label = text.strip()
+    if label not in numbers:
+        msg = inliner.reporter.error(f"{{paper}}: unknown label {label!r} (see book/paper_numbers.yml)", line=lineno)
+        return [inliner.problematic(rawtext, rawtext, msg)], [msg]
+    return [nodes.inline(rawtext, numbers[label], classes=["paper-ref"])], []
+
+
+def ledger_summary() -> str:
+    """One sentence on the ledger, from the verification results of this build."""
+    from curvelib.verification import load_ledger, run_ledger
+    from curvelib.verification.__main__ import source_digest
+    from curvelib.verification.mutants import MUTANTS
+
+    ledger = load_ledger(BOOK / "ledger.yml")
+    cache = BOOK.parent / "_build" / "verification.json"
+    cached = json.loads(cache.read_text()) if cache.exists() else {}
+    if cached.get("digest") == source_digest(ledger.path):
+        statuses = {key: row["status"] for key, row in cached["rows"].items()}
+    else:
+        statuses = {e.key: e.result.status for e in run_ledger(ledger.entries, catch=True)}
+    count = {s: sum(1 for v in statuses.values() if v == s) for s in set(statuses.values())}
+    mutants = (f"; all {len(MUTANTS)} deliberate bugs of the mutant suite are caught"
+               if cached.get("digest") == source_digest(ledger.path) and "kills" in cached else "")
+    return (f"{len(statuses)} statements and figures of the paper are checked in the "
+            f"[verification ledger](ledger.ipynb): {count.get('holds', 0)} hold as printed, "
+            f"{count.get('holds after correction', 0)} hold after a correction (see the [errata](errata.ipynb)), "
+            f"{count.get('reproduced figure', 0)} figures are reproduced and {count.get('pending', 0)} are pending"
+            f"{mutants}.")
+
+
+def _substitutions(app, config):
+    config.myst_substitutions = {**(config.myst_substitutions or {}), "ledger_summary": ledger_summary()}
+
+
 def setup(app):
+    app.add_role("paper", _paper_role)
+    app.connect("config-inited", _substitutions, priority=950)
     app.connect("config-inited", _config_inited, priority=900)
     # late, after the other extensions have added their scripts
     app.connect("html-page-context", _dedupe_scripts, priority=900)
