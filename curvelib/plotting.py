@@ -73,15 +73,16 @@ def plot_polygon(c, ax=None, *, color="C0", vertices=True, orientation=True, lab
 
 def _add_arrows(ax, c, color):
     mid, e = _arrow_data(c)
+    # arrowheads a few line widths wide, so that they read as arrows and not as specks at page width
     return ax.quiver(mid[:, 0], mid[:, 1], e[:, 0], e[:, 1], color=color, angles="xy", scale_units="xy",
-                     scale=1, width=0.006, headwidth=6, headlength=7, pivot="mid", zorder=3)
+                     scale=1, width=0.012, headwidth=3.5, headlength=3.5, headaxislength=3, pivot="mid", zorder=3)
 
 
 def _arrow_data(c):
     e = np.roll(c, -1, axis=0) - c
     mid = c + 0.5 * e
     # Short arrows of a common size along each edge direction.
-    size = 0.12 * np.linalg.norm(e, axis=1).mean()
+    size = 0.3 * np.linalg.norm(e, axis=1).mean()
     norms = np.linalg.norm(e, axis=1, keepdims=True)
     return mid, size * e / np.where(norms > 0, norms, 1.0)
 
@@ -114,7 +115,8 @@ def axis_limits(c, pad=0.12):
     return (centre[0] - half, centre[0] + half), (centre[1] - half, centre[1] + half)
 
 
-def plot_snapshots(path, times=None, *, count=8, ncols=None, panel_size=1.9, color="C0", title_fmt="t = {:.3g}"):
+def plot_snapshots(path, times=None, *, count=8, ncols=None, panel_size=1.9, color="C0", title_fmt="t = {:.3g}",
+                   note=None):
     """Snapshots along a geodesic, one panel per time, with common axis limits.
 
     Parameters
@@ -124,6 +126,9 @@ def plot_snapshots(path, times=None, *, count=8, ncols=None, panel_size=1.9, col
         Times to show (the nearest sampled times are used); default ``count`` evenly spaced.
     ncols : int, optional
         Panels per row (default: all in one row up to 8).
+    note : callable, optional
+        ``note(c) -> str`` for a second title line under each panel's time, e.g. the smallest
+        distance between two landmarks where they are too close to be told apart by eye.
 
     Returns
     -------
@@ -144,7 +149,8 @@ def plot_snapshots(path, times=None, *, count=8, ncols=None, panel_size=1.9, col
     for ax, i in zip(axes.flat, idx):
         plot_polygon(c[i], ax, color=color)
         ax.set(xlim=xlim, ylim=ylim, xticks=[], yticks=[])
-        ax.set_title(title_fmt.format(t[i]), fontsize=9)
+        title = title_fmt.format(t[i])
+        ax.set_title(title if note is None else f"{title}\n{note(c[i])}", fontsize=9)
     return fig
 
 
@@ -161,7 +167,7 @@ def plot_momenta(c, alpha, ax=None, *, color="C3", scale=None, polygon_color="0.
         size = np.abs(alpha).max()
         scale = (0.35 * np.linalg.norm(np.roll(c, -1, 0) - c, axis=1).mean() / size) if size > 0 else 1.0
     q = ax.quiver(c[:, 0], c[:, 1], scale * alpha[:, 0], scale * alpha[:, 1], color=color, angles="xy",
-                  scale_units="xy", scale=1, width=0.007, zorder=5)
+                  scale_units="xy", scale=1, width=0.012, headwidth=3.5, headlength=4, headaxislength=3.5, zorder=5)
     return q
 
 
@@ -231,8 +237,8 @@ def plot_convergence(studies, title=""):
     ----------
     studies : dict
         Panel name -> study.  Each panel shows the :math:`W^{1,\\infty}` error at ``T`` and over
-        :math:`[0, T]`, the vertex error, and reference slopes -1 (through the first
-        :math:`W^{1,\\infty}` error) and -2 (through the first vertex error).
+        :math:`[0, T]`, the vertex error, and reference slopes -1 and -2 (a factor 4 below the
+        first :math:`W^{1,\\infty}` and vertex errors); one legend below the panels.
 
     Returns
     -------
@@ -245,10 +251,13 @@ def plot_convergence(studies, title=""):
         ax.loglog(ns, s.error_T, "o-", label="$W^{1,\\infty}$ at $T$")
         ax.loglog(ns, s.error_sup, "s--", ms=4, label="$W^{1,\\infty}$ over $[0,T]$")
         ax.loglog(ns, s.vertex_error, "^-", label="vertices at $T$")
+        # reference slopes a factor 4 below the data they compare with, so that both stay visible
         for p, start, style in ((1, s.error_T[0], ":"), (2, s.vertex_error[0], "-.")):
-            ax.loglog(ns, start * (ns / ns[0]) ** (-p), style, color="0.5", lw=1, label=f"slope $-{p}$")
+            ax.loglog(ns, 0.25 * start * (ns / ns[0]) ** (-p), style, color="0.4", lw=1.2, label=f"slope $-{p}$")
         ax.set(xlabel="n", ylabel="error", title=f"{title}: {name}" if title else name)
-    axes[0].legend(fontsize=8)
+    # one legend for all panels, below them, off the data
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncols=min(5, len(labels)), fontsize=8, frameon=False)
     return fig
 
 
