@@ -75,6 +75,31 @@ class _Explorer:
         with self.output:
             display(self.figure)
 
+    def sweep(self, slider=None, values=None, frames=12, interval=400):
+        """A kernel-free view of the explorer: ``slider`` moved through ``values``, one frame each.
+
+        Returns a :class:`matplotlib.animation.FuncAnimation` of the explorer's own figure (embed it
+        with :func:`curvelib.plotting.jshtml`): what moving the slider shows, precomputed, for pages
+        without a kernel.  ``slider`` defaults to the first one; ``values`` to ``frames`` values across
+        its range (all options of a selection slider).  The slider ends at the last value, so use an
+        explorer of its own for a sweep.
+        """
+        from matplotlib import animation
+
+        slider = slider or self.params[0]
+        if values is None:
+            if hasattr(slider, "options"):
+                values = [v[1] if isinstance(v, tuple) else v for v in slider.options]
+            else:
+                values = np.linspace(slider.min, slider.max, frames)
+        values = list(values)
+
+        def frame(k):
+            slider.value = values[k]     # the observers recompute and redraw, as in JupyterLab
+            return []
+
+        return animation.FuncAnimation(self.figure, frame, frames=len(values), interval=interval, blit=False)
+
     def recompute(self):  # pragma: no cover - abstract
         raise NotImplementedError
 

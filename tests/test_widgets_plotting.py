@@ -98,3 +98,20 @@ def test_plot_convergence():
     assert len(fig.axes) == 2
     np.testing.assert_allclose(fig.axes[0].lines[0].get_ydata(), study.error_T)
     assert fig.axes[1].get_title() == "t: b"
+
+
+def test_explorer_sweep_and_static_preview():
+    """The kernel-free view: a sweep of a slider is an animation whose frames differ; the display
+    bundle carries the live widget and an SVG of the first view for static pages."""
+    c0, u0 = cl.self_intersection(0.0)
+    ex = GeodesicExplorer(c0, u0)
+    bundle = ex.widget._repr_mimebundle_()
+    assert "application/vnd.jupyter.widget-view+json" in bundle
+    assert ex.preview_svg().lstrip().startswith("<?xml") and "<svg" in ex.preview_svg()
+    anim = ex.sweep(ex.scale, values=[0.5, 1.5])
+    anim._func(0)
+    first = ex.preview_svg()
+    anim._func(1)
+    assert ex.scale.value == 1.5 and ex.preview_svg() != first
+    html = jshtml(anim)
+    assert html.count("frames[") >= 2 or "frames" in html
