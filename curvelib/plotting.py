@@ -116,7 +116,7 @@ def axis_limits(c, pad=0.12):
 
 
 def plot_snapshots(path, times=None, *, count=8, ncols=None, panel_size=1.9, color="C0", title_fmt="t = {:.3g}",
-                   note=None):
+                   note=None, common_limits=True):
     """Snapshots along a geodesic, one panel per time, with common axis limits.
 
     Parameters
@@ -129,6 +129,9 @@ def plot_snapshots(path, times=None, *, count=8, ncols=None, panel_size=1.9, col
     note : callable, optional
         ``note(c) -> str`` for a second title line under each panel's time, e.g. the smallest
         distance between two landmarks where they are too close to be told apart by eye.
+    common_limits : bool
+        One scale for all panels (default), or each panel scaled to its own curve (for a path
+        that shrinks or grows a lot; say so in the caption).
 
     Returns
     -------
@@ -148,6 +151,8 @@ def plot_snapshots(path, times=None, *, count=8, ncols=None, panel_size=1.9, col
         ax.set_visible(False)
     for ax, i in zip(axes.flat, idx):
         plot_polygon(c[i], ax, color=color)
+        if not common_limits:
+            xlim, ylim = axis_limits(c[i])
         ax.set(xlim=xlim, ylim=ylim, xticks=[], yticks=[])
         title = title_fmt.format(t[i])
         ax.set_title(title if note is None else f"{title}\n{note(c[i])}", fontsize=9)
@@ -263,10 +268,11 @@ def plot_convergence(studies, title=""):
 
 # matplotlib's player draws its buttons with Font Awesome 4 icons from a CDN stylesheet; the
 # same buttons as plain symbols need no font and no request leaves the page.
+# (symbols that common text fonts have: arrows, geometric shapes, guillemets)
 _PLAYER_ICONS = {
-    "fa fa-fast-backward": "\u23ee", "fa fa-step-backward": "\u25c0\u2223",
-    "fa fa-play fa-flip-horizontal": "\u25c0", "fa fa-pause": "\u23f8", "fa fa-play": "\u25b6",
-    "fa fa-step-forward": "\u2223\u25b6", "fa fa-fast-forward": "\u23ed", "fa fa-minus": "\u2212",
+    "fa fa-fast-backward": "\u21e4", "fa fa-step-backward": "\u2039",
+    "fa fa-play fa-flip-horizontal": "\u25c0", "fa fa-pause": "\u275a\u275a", "fa fa-play": "\u25b6",
+    "fa fa-step-forward": "\u203a", "fa fa-fast-forward": "\u21e5", "fa fa-minus": "\u2212",
     "fa fa-plus": "+",
 }
 

@@ -102,6 +102,13 @@ def test_page(page, site, doc):
         .forEach(e => e.remove()); return c.innerText; }""")
     labels = sorted(set(LABEL.findall(visible)))
     assert not labels, f"{doc} shows LaTeX labels instead of the paper's numbers: {labels}"
+    # The book's own figures cannot be mistaken for the paper's: numbered "Book figure <chapter>.<k>".
+    numbers = page.evaluate("Array.from(document.querySelectorAll('figcaption .caption-number')).map(e => e.innerText)")
+    assert all(re.fullmatch(r"Book figure \d+\.\d+\s*", n) for n in numbers), f"{doc}: figure numbers {numbers}"
+    # Printed output never runs off its column.
+    clipped = page.evaluate("""Array.from(document.querySelectorAll('.cell_output pre, .output pre'))
+        .filter(e => e.scrollWidth > e.clientWidth + 1).map(e => e.innerText.slice(0, 60))""")
+    assert not clipped, f"{doc}: output lines wider than the column: {clipped}"
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
     page.screenshot(path=str(SCREENSHOTS / f"{doc.replace('/', '_')}.png"), full_page=True)
     assert not errors, f"JavaScript errors on {doc}: {errors}"
