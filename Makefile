@@ -64,7 +64,7 @@ test: $(STAMP) $(VERIFY) book browser
 	CHROMIUM=$(CHROMIUM) MPLBACKEND=Agg $(BIN)/python -m pytest
 
 check: $(STAMP)
-	MPLBACKEND=Agg $(BIN)/python -m pytest tests curvelib --ignore=tests/browser -q
+	MPLBACKEND=Agg $(BIN)/python -m pytest tests --ignore=tests/browser -q
 	MPLBACKEND=Agg $(BIN)/python -m curvelib.verification
 
 lint: $(STAMP)
