@@ -55,7 +55,7 @@ def check_max_nfev(max_nfev) -> int:
 
 
 def integrate(rhs, t, y0, *, rtol, atol, method, edge_lengths=None, collapse_tol=1e-8, max_nfev=MAX_NFEV,
-              **options) -> Integration:
+              time_scale=1.0, **options) -> Integration:
     """Integrate ``y' = rhs(t, y)`` from ``y0`` at ``t[0]`` and sample it at the times ``t``.
 
     ``edge_lengths(y) -> (n,)``, if given, defines the terminal event "the shortest edge falls
@@ -63,6 +63,8 @@ def integrate(rhs, t, y0, *, rtol, atol, method, edge_lengths=None, collapse_tol
     ``max_nfev`` evaluations of ``rhs`` the integration stops (status ``"solver_failure"``) at
     the time the solver had reached, with the states before it: a budget on the work, so that a
     solution that needs astronomically many steps returns instead of running for hours.
+    ``time_scale``: the caller's time is ``t / time_scale`` (shoot integrates in a normalised
+    time); messages quote times in the caller's time.
     """
     max_nfev = check_max_nfev(max_nfev)
     if t.size == 1:
@@ -95,12 +97,13 @@ def integrate(rhs, t, y0, *, rtol, atol, method, edge_lengths=None, collapse_tol
     if sol.status == 1 and len(sol.t_events) > 1 and sol.t_events[1].size:
         t_stop = float(sol.t_events[1][0])
         status = "edge_collapse"
-        message = (f"an edge collapsed at t = {t_stop:.6g} (shortest edge < {collapse_tol:g} x length): "
+        message = (f"an edge collapsed at t = {t_stop / time_scale:.6g} (shortest edge < {collapse_tol:g} x length): "
                    "the curve leaves the immersions")
     elif sol.status == 1:
         t_stop = float(sol.t_events[0][0])
         status = "solver_failure"
-        message = (f"stopped at t = {t_stop:.6g} of [{float(t[0]):.6g}, {float(t[-1]):.6g}] after {max_nfev} "
+        message = (f"stopped at t = {t_stop / time_scale:.6g} of [{float(t[0]) / time_scale:.6g}, "
+                   f"{float(t[-1]) / time_scale:.6g}] after {max_nfev} "
                    "right-hand-side evaluations (max_nfev): the solution needs more steps than the budget "
                    "allows (a velocity that is large for the time span, or a near-collision). Request a shorter "
                    "time span, or raise max_nfev.")

@@ -308,18 +308,14 @@ def shoot(c0, u0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = 
     y0 = np.concatenate((c0.T.ravel(), u0.T.ravel()))
     options = {k: v * q for k, v in solver_options.items()}     # max_step, first_step: in normalised time
     run = integrate(rhs, tau, y0, rtol=rtol, atol=atol * scale, method=method, edge_lengths=edge_lengths,
-                    collapse_tol=collapse_tol, max_nfev=max_nfev, **options)
+                    collapse_tol=collapse_tol, max_nfev=max_nfev, time_scale=q, **options)
     c = np.ascontiguousarray(run.y[:, :nd].reshape(-1, d, n).transpose(0, 2, 1))
     u = np.ascontiguousarray(run.y[:, nd:].reshape(-1, d, n).transpose(0, 2, 1))
     # G is scale-invariant and quadratic in the velocity: the energy of (p c, p q u) is q^2 that of (c, u)
     # (Python floats: a physical energy beyond the float range is inf, without a warning).
     energies = [q * q * float(e) for e in np.asarray(energy(c, u), dtype=float).reshape(-1)]
-    message = run.message
-    if run.status == "solver_failure" and q != 1.0 and "max_nfev" in message:
-        message = message.replace(f"stopped at t = {run.t_stop:.6g} of [{float(tau[0]):.6g}, {float(tau[-1]):.6g}]",
-                                  f"stopped at t = {run.t_stop / q:.6g} of [{float(t[0]):.6g}, {float(t[-1]):.6g}]")
     with np.errstate(over="ignore"):
         c, u = c * p, u * (p * q)
-    return GeodesicResult(t=run.t / q, c=c, u=u, energy=np.array(energies), status=run.status, message=message,
+    return GeodesicResult(t=run.t / q, c=c, u=u, energy=np.array(energies), status=run.status, message=run.message,
                           t_stop=run.t_stop / q, centroid=centroid * p, drift=drift * p, nfev=run.nfev,
                           solver=run.solver)

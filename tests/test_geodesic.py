@@ -180,3 +180,13 @@ def test_unknown_keywords_are_a_type_error(fn, args):
         fn(c0, u0, [0.0, 1.0], closed=False)
     with pytest.raises(ValueError, match="max_nfev must be a positive integer"):
         fn(c0, u0, [0.0, 1.0], max_nfev=0)
+
+
+def test_collapse_message_quotes_the_callers_time():
+    """shoot integrates in a normalised time (velocity 0.7 -> scale 0.5); its messages use the caller's time."""
+    c0 = np.array([[0, 0], [1, 0], [1, 1], [0, 1.0]])
+    u0 = np.zeros_like(c0)
+    u0[0], u0[1] = [0.7, 0.0], [-0.7, 0.0]
+    res = cl.shoot(c0, u0, np.linspace(0, 3, 31))
+    assert res.status == "edge_collapse"
+    assert f"t = {res.t_stop:.6g}" in res.message, (res.t_stop, res.message)
