@@ -20,7 +20,6 @@
 
 from __future__ import annotations
 
-import json
 import shutil
 from pathlib import Path
 
@@ -91,19 +90,17 @@ def _paper_role(name, rawtext, text, lineno, inliner, options=None, content=None
 def ledger_summary() -> str:
     """One sentence on the ledger, from the verification results of this build."""
     from curvelib.verification import load_ledger, run_ledger
-    from curvelib.verification.__main__ import source_digest
+    from curvelib.verification.ledger import cached_results
     from curvelib.verification.mutants import MUTANTS
 
     ledger = load_ledger(BOOK / "ledger.yml")
-    cache = BOOK.parent / "_build" / "verification.json"
-    cached = json.loads(cache.read_text()) if cache.exists() else {}
-    if cached.get("digest") == source_digest(ledger.path):
-        statuses = {key: row["status"] for key, row in cached["rows"].items()}
-    else:
-        statuses = {e.key: e.result.status for e in run_ledger(ledger.entries, catch=True)}
+    cached = cached_results(ledger)
+    if cached is None:
+        run_ledger(ledger.entries, catch=True)
+    statuses = {e.key: e.result.status for e in ledger.entries}
     count = {s: sum(1 for v in statuses.values() if v == s) for s in set(statuses.values())}
     mutants = (f"; all {len(MUTANTS)} deliberate bugs of the mutant suite are caught"
-               if cached.get("digest") == source_digest(ledger.path) and "kills" in cached else "")
+               if cached is not None and "kills" in cached else "")
     return (f"{len(statuses)} statements and figures of the paper are checked in the "
             f"[verification ledger](ledger.ipynb): {count.get('holds', 0)} hold as printed, "
             f"{count.get('holds after correction', 0)} hold after a correction (see the [errata](errata.ipynb)), "

@@ -9,24 +9,13 @@ survives both, or if a row does not catch a mutant that its data says it must ca
 from __future__ import annotations
 
 import argparse
-import hashlib
 import json
 import sys
 import time
 from pathlib import Path
 
-from .ledger import format_table, load_ledger, run_ledger
-from .mutants import MUTANTS, PACKAGE, run_mutants
-
-
-def source_digest(ledger_path) -> str:
-    """SHA-256 of the package sources and the ledger's data: what a cached kill matrix depends on."""
-    digest = hashlib.sha256()
-    for path in sorted(PACKAGE.rglob("*.py")):
-        digest.update(path.relative_to(PACKAGE).as_posix().encode())
-        digest.update(path.read_bytes())
-    digest.update(Path(ledger_path).read_bytes())
-    return digest.hexdigest()
+from .ledger import format_table, load_ledger, run_ledger, source_digest
+from .mutants import MUTANTS, run_mutants
 
 
 def main(argv=None) -> int:

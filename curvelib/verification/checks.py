@@ -14,7 +14,7 @@ Theorem 2.8), so that a wrong formula changes the status: ``python -m curvelib.v
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -58,12 +58,16 @@ __all__ = ["Check", "CHECKS"]
 
 @dataclass
 class Check:
-    """The outcome of one check: the figure measured and the resulting status."""
+    """The outcome of one check: the figure measured and the resulting status.
+
+    ``details`` holds the secondary figures that ``what`` quotes, for the chapters that show them.
+    """
 
     figure: float
     what: str
     status: str = "holds"
     correction: str = ""
+    details: dict = field(default_factory=dict)
 
     def __post_init__(self):
         self.figure = float(self.figure)
@@ -422,6 +426,20 @@ def check_smooth_geodesic_equation():
                       "of the basic mapping (bean, m = 512)", _verdict(res, 1e-9))
 
 
+def corollary_7_2_paths(samples=16):
+    """The data of Corollary 7.2 (i): a unit-length 9-gon and a velocity; the projected flat geodesic of S
+    (``exact_planar_geodesic(scale_invariant=False)``) and the G-geodesic from them on ``[0, 1.5]``.
+
+    Returns ``(c0, u0, t, flat, geodesic_G)`` with paths of shape ``(samples, 9, 2)``.
+    """
+    rng = np.random.default_rng(19)
+    c0 = random_polygon(rng, 9, 2)
+    c0 = c0 / curve_length(c0)
+    u0 = 0.1 * pi_1(rng.normal(size=c0.shape))
+    t = np.linspace(0, 1.5, samples)
+    return c0, u0, t, planar.exact_planar_geodesic(c0, u0, t, scale_invariant=False).c, shoot(c0, u0, t).c
+
+
 def check_corollary_basic():
     """Corollary 7.2: (i) projected S-geodesics vs G-geodesics; (ii) G = 2 G^S on the Stiefel manifold.
 
@@ -430,13 +448,8 @@ def check_corollary_basic():
     ODE), not to the G-geodesic: the figure is their largest vertex distance over t in [0, 1.5],
     relative to the size of the curve.  (ii) At unit length, G / G^S = 2 for tangent vectors of St.
     """
-    rng = np.random.default_rng(19)
-    c0 = random_polygon(rng, 9, 2)
-    c0 = c0 / curve_length(c0)
-    u0 = 0.1 * pi_1(rng.normal(size=c0.shape))
-    t = np.linspace(0, 1.5, 16)
-    flat = planar.exact_planar_geodesic(c0, u0, t, scale_invariant=False).c
-    apart = float(np.abs(flat - shoot(c0, u0, t).c).max() / np.abs(c0).max())
+    c0, u0, t, flat, geodesic_G = corollary_7_2_paths()
+    apart = float(np.abs(flat - geodesic_G).max() / np.abs(c0).max())
     _, ode = unscaled.unscaled_shoot(c0, u0, t)
     unscaled_dev = float(np.abs(flat - ode).max() / np.abs(c0).max())
     h = u0 - metric(c0, c0, u0) / metric(c0, c0, c0) * c0            # tangent to unit length
@@ -445,7 +458,8 @@ def check_corollary_basic():
     status = "holds after correction" if apart > 1e-2 and unscaled_dev < 1e-8 and abs(ratio - 2) < 1e-10 else "fails"
     return Check(apart, f"(i) projected S-geodesic vs G-geodesic, relative distance (vs the geodesic without "
                         f"1/length: {unscaled_dev:.1e}); (ii) G / G^S on St = {ratio:.12f}", status,
-                 "(i) holds for the metric without 1/length, not for G; (ii) Phi is a homothety with G = 2 G^S")
+                 "(i) holds for the metric without 1/length, not for G; (ii) Phi is a homothety with G = 2 G^S",
+                 {"unscaled_deviation": unscaled_dev, "ratio_on_stiefel": float(ratio)})
 
 
 def check_convergence_remark():

@@ -8,13 +8,18 @@ module reads them and runs the checks of :mod:`curvelib.verification.checks`.
 
 from __future__ import annotations
 
+import hashlib
+import json
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from .checks import CHECKS, Check
 
-__all__ = ["Entry", "Ledger", "load_ledger", "run_ledger", "default_ledger_path", "format_table"]
+__all__ = ["Entry", "Ledger", "load_ledger", "run_ledger", "default_ledger_path", "format_table", "source_digest",
+           "results_path", "cached_results"]
+
+PACKAGE = Path(__file__).resolve().parents[1]
 
 STATUSES = ("holds", "holds after correction", "reproduced figure", "pending")
 
@@ -97,6 +102,39 @@ def load_ledger(path=None) -> Ledger:
             raise ValueError(f"{path}: row {entry.key} expects an unknown status {entry.expect!r}")
         entries.append(entry)
     return Ledger(entries=entries, not_computable=dict(data.get("not_computable", {})), path=path)
+
+
+def source_digest(ledger_path) -> str:
+    """SHA-256 of the package sources and the ledger's data: what cached verification results depend on."""
+    digest = hashlib.sha256()
+    for path in sorted(PACKAGE.rglob("*.py")):
+        digest.update(path.relative_to(PACKAGE).as_posix().encode())
+        digest.update(path.read_bytes())
+    digest.update(Path(ledger_path).read_bytes())
+    return digest.hexdigest()
+
+
+def results_path(ledger) -> Path:
+    """Where ``make verify`` writes the results for this ledger: ``_build/verification.json`` of its repository."""
+    return Path(ledger.path).resolve().parents[1] / "_build" / "verification.json"
+
+
+def cached_results(ledger) -> dict | None:
+    """The results of ``python -m curvelib.verification [--mutants] --json`` if they belong to these sources.
+
+    Fills every entry's ``result`` from them and returns the whole record (with ``"kills"`` when the
+    mutant suite ran); returns None, touching nothing, when there are none or they are stale.
+    """
+    path = results_path(ledger)
+    if not path.exists():
+        return None
+    data = json.loads(path.read_text())
+    if data.get("digest") != source_digest(ledger.path):
+        return None
+    for entry in ledger.entries:
+        row = data["rows"][entry.key]
+        entry.result = Check(row["figure"], row["what"], row["status"])
+    return data
 
 
 def run_ledger(entries, catch: bool = False):
