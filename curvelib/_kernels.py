@@ -13,8 +13,30 @@ from __future__ import annotations
 import numpy as np
 
 
-def edges(c: np.ndarray) -> np.ndarray:
-    """Edge vectors ``c[i+1] - c[i]`` (cyclic), shape ``(n, d)``."""
+def section_weights(n: int, closed: bool = True) -> np.ndarray:
+    r"""Weights ``w`` (summing to 1) with ``w @ h`` the :math:`d\theta`-mean of the piecewise linear ``h``.
+
+    Closed polygons: ``1/n`` each (the vertex mean).  Open polygons (``n`` vertices at
+    :math:`2\pi i/(n-1)`, Remark 4.4): the trapezoid weights ``(1/2, 1, ..., 1, 1/2)/(n - 1)``,
+    so that ``w @ h = 0`` is the condition :math:`\int_0^{2\pi} h\,d\theta = 0` of the section of
+    the quotient by translations (the vertex mean is not: it is not preserved by subdivision).
+    """
+    if closed:
+        return np.full(n, 1.0 / n)
+    w = np.full(n, 1.0 / (n - 1))
+    w[0] = w[-1] = 0.5 / (n - 1)
+    return w
+
+
+def centroid(x: np.ndarray, closed: bool = True) -> np.ndarray:
+    r"""The :math:`d\theta`-mean of a vertex array ``(n, d)``, shape ``(d,)`` (see :func:`section_weights`)."""
+    return column_mean(x) if closed else section_weights(x.shape[0], False) @ x
+
+
+def edges(c: np.ndarray, closed: bool = True) -> np.ndarray:
+    """Edge vectors ``c[i+1] - c[i]``: cyclic, shape ``(n, d)``, or open, shape ``(n - 1, d)``."""
+    if not closed:
+        return c[1:] - c[:-1]
     e = np.empty_like(c)
     np.subtract(c[1:], c[:-1], out=e[:-1])
     np.subtract(c[0], c[-1], out=e[-1])
@@ -22,9 +44,13 @@ def edges(c: np.ndarray) -> np.ndarray:
 
 
 def edge_diff_cm(x: np.ndarray, out: np.ndarray) -> np.ndarray:
-    """Cyclic forward differences along the vertex axis of a coordinate-major ``(d, n)`` array."""
-    np.subtract(x[:, 1:], x[:, :-1], out=out[:, :-1])
-    np.subtract(x[:, 0], x[:, -1], out=out[:, -1])
+    """Forward differences along the vertex axis of a coordinate-major ``(d, n)`` array.
+
+    Cyclic if ``out`` has ``n`` columns (a closed polygon), open if it has ``n - 1``.
+    """
+    np.subtract(x[:, 1:], x[:, :-1], out=out[:, :x.shape[1] - 1])
+    if out.shape[1] == x.shape[1]:
+        np.subtract(x[:, 0], x[:, -1], out=out[:, -1])
     return out
 
 
@@ -66,19 +92,30 @@ def pi_0(ell: np.ndarray, k: np.ndarray) -> np.ndarray:
     return k - (ell @ k) / ell.sum()
 
 
-def d_s(ell: np.ndarray, h: np.ndarray) -> np.ndarray:
-    return edges(h) / ell[:, None]
+def d_s(ell: np.ndarray, h: np.ndarray, closed: bool = True) -> np.ndarray:
+    return edges(h, closed) / ell[:, None]
 
 
-def d_s_inverse(ell: np.ndarray, k: np.ndarray) -> np.ndarray:
-    h = exclusive_cumsum(k * ell[:, None])
-    h -= column_mean(h)
+def d_s_inverse(ell: np.ndarray, k: np.ndarray, closed: bool = True) -> np.ndarray:
+    """Closed: ``k`` on the ``n`` edges must lie in P^0_0.  Open: any ``k`` on the ``n - 1`` edges (pi_0 = id)."""
+    if closed:
+        h = exclusive_cumsum(k * ell[:, None])
+    else:
+        h = np.zeros((len(k) + 1,) + k.shape[1:])
+        np.cumsum(k * ell[:, None], axis=0, out=h[1:])
+    h -= centroid(h, closed)
     return h
 
 
-def d_s_adjoint(ell: np.ndarray, beta: np.ndarray) -> np.ndarray:
+def d_s_adjoint(ell: np.ndarray, beta: np.ndarray, closed: bool = True) -> np.ndarray:
+    """``(D_s^* beta)^i = beta^{i-1}/ell^{i-1} - beta^i/ell^i``; for open polygons the missing edges count as 0."""
     b = beta / ell[:, None]
-    return np.roll(b, 1, axis=0) - b
+    if closed:
+        return np.roll(b, 1, axis=0) - b
+    out = np.zeros((len(b) + 1,) + b.shape[1:])
+    out[1:] += b
+    out[:-1] -= b
+    return out
 
 
 def d_s_adjoint_inverse_over_ds(ell: np.ndarray, alpha: np.ndarray) -> np.ndarray:
@@ -97,29 +134,47 @@ def d_s_adjoint_inverse_over_ds(ell: np.ndarray, alpha: np.ndarray) -> np.ndarra
 
 
 
-def velocity_cm(ell: np.ndarray, A: np.ndarray) -> np.ndarray:
+def velocity_cm(ell: np.ndarray, A: np.ndarray, closed: bool = True) -> np.ndarray:
     r"""Kernel of :func:`velocity` on a coordinate-major covector ``A`` (shape ``(d, n)``, overwritten).
 
-    ``L * D_s^{-1}((D_s^*)^{-1}(alpha - mean) / ds)``: rows are contiguous, so each cumulative
+    ``L * D_s^{-1}((D_s^*)^{-1}(iota_1^* alpha) / ds)``: rows are contiguous, so each cumulative
     sum and product streams through memory (the ``(n, d)`` layout is several times slower).
+    Open polygons (``ell`` of shape ``(n - 1,)``): :math:`D_s h = -\ell_c A` exactly, since
+    :math:`\pi_0` is the identity (Remark 4.4), and the centroid is the trapezoid-weighted one.
     """
-    n = ell.size
-    A -= (A.sum(axis=1) / n)[:, None]          # iota_1^*: remove the mean
+    n = A.shape[1]
+    w = section_weights(n, closed)
+    # iota_1^*: the representative alpha - w sum(alpha) of the restriction to P^1_0 (w @ h = 0)
+    A -= A.sum(axis=1)[:, None] * w
     np.cumsum(A, axis=1, out=A)                 # A^m = sum_{j <= m} alpha^j
     length = ell.sum()
-    np.subtract(((A @ ell) / length)[:, None], A, out=A)   # (D_s^*)^{-1} alpha / ds
-    A *= ell
+    if closed:
+        np.subtract(((A @ ell) / length)[:, None], A, out=A)   # (D_s^*)^{-1} alpha / ds
+    else:
+        np.negative(A, out=A)                   # no closing condition: the same without the mean
+    E = A[:, :ell.size]
+    E *= ell
     h = np.empty_like(A)
     h[:, 0] = 0.0
-    np.cumsum(A[:, :-1], axis=1, out=h[:, 1:])  # D_s^{-1}: exclusive cumulative sum ...
-    h -= (h.sum(axis=1) / n)[:, None]           # ... made mean-zero
+    np.cumsum(E[:, :n - 1], axis=1, out=h[:, 1:])  # D_s^{-1}: exclusive cumulative sum ...
+    h -= (h @ w)[:, None]                       # ... with centroid zero
     h *= length
     return h
 
 
-def velocity(ell: np.ndarray, alpha: np.ndarray) -> np.ndarray:
+def velocity(ell: np.ndarray, alpha: np.ndarray, closed: bool = True) -> np.ndarray:
     """:func:`velocity` for an ``(n, d)`` covector and precomputed edge lengths."""
-    return velocity_cm(ell, np.array(alpha.T, order="C")).T
+    return velocity_cm(ell, np.array(alpha.T, order="C"), closed).T
+
+
+def prefix_sums(alpha: np.ndarray, closed: bool = True) -> np.ndarray:
+    r"""``A^m = sum_{j <= m} (iota_1^* alpha)^j`` for a vertex covector ``(n, d)``: the edge covector of Theorem 3.5.
+
+    Shape ``(n, d)`` for closed polygons, ``(n - 1, d)`` (one per edge) for open ones.
+    """
+    w = section_weights(alpha.shape[0], closed)
+    A = np.cumsum(alpha - np.outer(w, alpha.sum(axis=0)), axis=0)
+    return A if closed else A[:-1]
 
 
 def spectral_derivative(values):

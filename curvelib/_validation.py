@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["as_real_array", "check_finite", "check_sum_zero", "as_polygon", "as_vertex_field", "as_times",
+__all__ = ["check_closed", "as_real_array", "check_finite", "check_sum_zero", "as_polygon", "as_vertex_field", "as_times",
            "as_positive_scalar", "check_edge_lengths"]
 
 
@@ -34,35 +34,47 @@ def check_finite(arr: np.ndarray, name: str) -> None:
         raise ValueError(f"{name} must be finite; found {arr[tuple(bad)]} at index {tuple(bad.tolist())}")
 
 
-def as_polygon(c, name: str = "c", check_edges: bool = True) -> np.ndarray:
-    """Validate a closed polygon: a finite real array of shape ``(n, d)``, n >= 3, d >= 2.
+def check_closed(closed) -> bool:
+    """``closed`` must be a bool (``True``: closed polygon; ``False``: open polygon, Remark 4.4)."""
+    if not isinstance(closed, (bool, np.bool_)):
+        raise TypeError(f"closed must be True (a closed polygon) or False (an open polygon), got {closed!r}")
+    return bool(closed)
 
-    With ``check_edges`` (the default) every edge must have positive length, since the
-    metric of Definition 2.4 divides by the edge lengths; a polygon with a
-    zero-length edge is not an immersion.
+
+def as_polygon(c, name: str = "c", check_edges: bool = True, closed: bool = True) -> np.ndarray:
+    """Validate a polygon: a finite real array of shape ``(n, d)``, d >= 2.
+
+    Closed polygons (``closed=True``) need n >= 3 vertices and have n edges; open polygons
+    (``closed=False``, Remark 4.4) need n >= 2 and have the n - 1 edges between consecutive
+    vertices.  With ``check_edges`` (the default) every edge must have positive length, since
+    the metric of Definition 2.4 divides by the edge lengths; a polygon with a zero-length edge
+    is not an immersion.
     """
+    closed = check_closed(closed)
     arr = as_real_array(c, name)
     if arr.ndim != 2:
         raise ValueError(f"{name} must have shape (n, d), got an array with shape {arr.shape}")
     n, d = arr.shape
-    if n < 3:
-        raise ValueError(f"{name} must have at least 3 vertices, got n = {n}")
+    if n < (3 if closed else 2):
+        kind = "a closed polygon needs at least 3" if closed else "an open polygon needs at least 2"
+        raise ValueError(f"{name} must have enough vertices: {kind}, got n = {n}")
     if d < 2:
         raise ValueError(f"{name} must have dimension d >= 2, got d = {d}")
     check_finite(arr, name)
     if check_edges:
         # relative to the magnitude, so that tiny and huge polygons neither underflow nor overflow
         scale = float(np.max(np.abs(arr)))
-        edges = (np.roll(arr, -1, axis=0) - arr) / (scale if scale > 0 else 1.0)
-        check_edge_lengths(np.sqrt(np.einsum("ij,ij->i", edges, edges)), 1.0, name)
+        nxt = np.roll(arr, -1, axis=0) if closed else arr[1:]
+        edges = (nxt - arr[:len(nxt)]) / (scale if scale > 0 else 1.0)
+        check_edge_lengths(np.sqrt(np.einsum("ij,ij->i", edges, edges)), 1.0, name, closed)
     return arr
 
 
-def check_edge_lengths(lengths: np.ndarray, scale: float, name: str = "c") -> None:
+def check_edge_lengths(lengths: np.ndarray, scale: float, name: str = "c", closed: bool = True) -> None:
     """Raise a ``ValueError`` naming the first edge shorter than ``1e-14 * scale`` (a collapsed edge)."""
     short = np.flatnonzero(~(lengths > 1e-14 * max(scale, 1e-300)))
     if short.size:
-        i, n = int(short[0]), len(lengths)
+        i, n = int(short[0]), len(lengths) + (0 if closed else 1)
         raise ValueError(f"{name} has a zero-length edge {i} (vertex {i} coincides with vertex {(i + 1) % n}); "
                          "a polygon with a collapsed edge is not an immersion")
 

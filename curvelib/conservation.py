@@ -1,7 +1,8 @@
 r"""Quantities conserved along geodesics of :math:`G` (Noether, Section 5).
 
 Each function takes a single state (arrays of shape ``(n, d)``) or a whole sampled
-path (shape ``(T, n, d)``) and returns one value per state.
+path (shape ``(T, n, d)``) and returns one value per state; ``closed=False`` for open
+polygons (Remark 4.4).
 """
 
 from __future__ import annotations
@@ -20,33 +21,33 @@ def _per_state(fn, c, u):
     return fn(c, u)
 
 
-def energy(c, u):
+def energy(c, u, *, closed: bool = True):
     r""":math:`G_c(c_t, c_t)` (Definition 2.4); float, or ``(T,)`` for a path."""
-    return _per_state(lambda ci, ui: metric(ci, ui, ui), c, u)
+    return _per_state(lambda ci, ui: metric(ci, ui, ui, closed=closed), c, u)
 
 
-def linear_momentum(c, u):
+def linear_momentum(c, u, *, closed: bool = True):
     r""":math:`\sum_i \alpha^i` with :math:`\alpha = \check G_c(c_t)`: zero by construction, shape ``(d,)`` or ``(T, d)``."""
-    return _per_state(lambda ci, ui: momentum(ci, ui).sum(axis=0), c, u)
+    return _per_state(lambda ci, ui: momentum(ci, ui, closed=closed).sum(axis=0), c, u)
 
 
-def angular_momentum(c, u):
+def angular_momentum(c, u, *, closed: bool = True):
     r"""Angular momentum :math:`\sum_i c^i \wedge \alpha^i`, :math:`\alpha = \check G_c(c_t)` (rotation invariance).
 
     Returns the antisymmetric ``(d, d)`` matrix :math:`\sum_i c^i(\alpha^i)^T - \alpha^i(c^i)^T`
     (shape ``(T, d, d)`` for a path); for ``d = 2`` its ``[0, 1]`` entry is the usual scalar.
     """
     def one(ci, ui):
-        a = momentum(ci, ui)
+        a = momentum(ci, ui, closed=closed)
         m = np.asarray(ci).T @ a
         return m - m.T
 
     return _per_state(one, c, u)
 
 
-def scaling_momentum(c, u):
+def scaling_momentum(c, u, *, closed: bool = True):
     r"""Scaling momentum :math:`G_c(c, c_t) = \frac{d}{dt}\log\ell_c` (scale invariance of :math:`G`).
 
-    ``c`` must be mean-zero (on :math:`\mathcal P^1_0`), as :func:`curvelib.shoot` returns it.
+    Translations do not change it (:math:`G` only sees derivatives).
     """
-    return _per_state(lambda ci, ui: metric(ci, ci, ui), c, u)
+    return _per_state(lambda ci, ui: metric(ci, ci, ui, closed=closed), c, u)

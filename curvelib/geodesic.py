@@ -23,8 +23,9 @@ import numpy as np
 
 from . import _kernels as kern
 from ._integrate import MAX_NFEV, check_solver_options, check_tolerances, integrate
-from ._validation import as_polygon, as_times, as_vertex_field, check_edge_lengths
+from ._validation import as_polygon, as_times, as_vertex_field, check_closed, check_edge_lengths
 from .conservation import energy
+from .unscaled import unscaled_acceleration
 
 __all__ = ["geodesic_acceleration", "shoot", "GeodesicResult", "AccelerationKernel"]
 
@@ -53,14 +54,20 @@ class AccelerationKernel:
     True
     """
 
-    def __init__(self, d: int, n: int):
-        self.e, self.du, self.acc = (np.empty((d, n)) for _ in range(3))
-        self.ell, self.ed, self.dd, self.m, self.tmp, self.inv = (np.empty(n) for _ in range(6))
+    def __init__(self, d: int, n: int, closed: bool = True):
+        ne = n if closed else n - 1             # number of edges
+        self.closed, self.n, self.ne = closed, n, ne
+        self.e, self.du = (np.empty((d, ne)) for _ in range(2))
+        self.acc = np.empty((d, n))
+        self.ell, self.ed, self.dd, self.m, self.tmp, self.inv = (np.empty(ne) for _ in range(6))
+        self.tv = np.empty(n)
+        self.weights = kern.section_weights(n, closed)
 
     def __call__(self, c: np.ndarray, u: np.ndarray):
         d = c.shape[0]
-        e, du, ell, ed, dd, m, tmp, inv, acc = (self.e, self.du, self.ell, self.ed, self.dd, self.m, self.tmp,
-                                                 self.inv, self.acc)
+        n, ne = self.n, self.ne
+        e, du, ell, ed, dd, m, tmp, inv, acc, tv = (self.e, self.du, self.ell, self.ed, self.dd, self.m, self.tmp,
+                                                     self.inv, self.acc, self.tv)
         kern.edge_diff_cm(c, e)
         kern.edge_diff_cm(u, du)
         # Per-edge scalars |e|^2, <e, du>, |du|^2, accumulated coordinate by coordinate (d is small).
@@ -81,7 +88,8 @@ class AccelerationKernel:
         g_uu = np.dot(dd, inv) / length  # G_c(u, u)
         # m^i = w^i * ell^i with w the argument of D_s^{-1} pi_0 in Theorem 4.8:
         # m = (<e,du> du - |du|^2 e / 2) / ell^2.  pi_0 then D_s^{-1} gives
-        # cumsum(m - ell * sum(m) / L) shifted by one and centred.
+        # cumsum(m - ell * sum(m) / L) shifted by one and centred.  Open polygons (Remark 4.4):
+        # pi_0 is the identity, D_s^{-1} sums all n - 1 edges, the centroid is trapezoid-weighted.
         np.multiply(inv, inv, out=inv)
         ed *= inv
         dd *= inv
@@ -90,34 +98,37 @@ class AccelerationKernel:
             np.multiply(ed, du[k], out=m)
             np.multiply(dd, e[k], out=tmp)
             m += tmp
-            np.multiply(ell, m.sum() / length, out=tmp)
-            m -= tmp
+            if self.closed:
+                np.multiply(ell, m.sum() / length, out=tmp)
+                m -= tmp
             row = acc[k]
             row[0] = 0.0
-            np.cumsum(m[:-1], out=row[1:])
-            row -= row.mean()
-            np.multiply(u[k], g_cu, out=tmp)
-            row += tmp
-            np.multiply(c[k], 0.5 * g_uu, out=tmp)
-            row -= tmp
+            np.cumsum(m[:n - 1], out=row[1:])
+            row -= np.dot(self.weights, row)
+            np.multiply(u[k], g_cu, out=tv)
+            row += tv
+            np.multiply(c[k], 0.5 * g_uu, out=tv)
+            row -= tv
         return acc, ell
 
 
-def _acceleration_cm(c: np.ndarray, u: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _acceleration_cm(c: np.ndarray, u: np.ndarray, closed: bool = True) -> tuple[np.ndarray, np.ndarray]:
     """One evaluation of Theorem 4.8 on ``(d, n)`` arrays with a fresh workspace."""
-    return AccelerationKernel(*c.shape)(c, u)
+    return AccelerationKernel(*c.shape, closed=closed)(c, u)
 
 
-def _check_mean_zero(x: np.ndarray, name: str, scale: float) -> None:
-    mean = kern.column_mean(x)
+def _check_mean_zero(x: np.ndarray, name: str, scale: float, closed: bool = True) -> None:
+    mean = kern.centroid(x, closed)
     if np.any(np.abs(mean) > _MEAN_RTOL * max(scale, 1e-300)):
+        what = "mean" if closed else "trapezoid-weighted mean (the integral over [0, 2 pi], Remark 4.4)"
+        fix = f"{name} - {name}.mean(axis=0)" if closed else f"{name} - curvelib.centroid({name}, closed=False)"
         raise ValueError(
-            f"{name} must have zero mean (the geodesic equation of Theorem 4.8 lives on P^1_0); "
-            f"got mean {mean}. Pass {name} - {name}.mean(axis=0), or use shoot(), which removes means."
+            f"{name} must have zero {what} (the geodesic equation of Theorem 4.8 lives on P^1_0); "
+            f"got {mean}. Pass {fix}, or use shoot(), which removes it."
         )
 
 
-def geodesic_acceleration(c, u) -> np.ndarray:
+def geodesic_acceleration(c, u, *, closed: bool = True) -> np.ndarray:
     r"""The acceleration :math:`c_{tt} = \Gamma_c(u, u)` of Theorem 4.8, in O(n).
 
     Parameters
@@ -126,6 +137,11 @@ def geodesic_acceleration(c, u) -> np.ndarray:
         Mean-zero closed polygon with edges of positive length.
     u : array_like, shape (n, d)
         Mean-zero velocity.
+    closed : bool
+        ``False``: an open polygon (Remark 4.4; ``n >= 2`` vertices, ``n - 1`` edges).  Then
+        :math:`\pi_0` is the identity, :math:`D_s^{-1}` integrates from the first vertex, and
+        "mean zero" means the trapezoid-weighted mean, :math:`\int_0^{2\pi}c\,d\theta = 0`
+        (:func:`curvelib.centroid`).
 
     Returns
     -------
@@ -150,14 +166,15 @@ def geodesic_acceleration(c, u) -> np.ndarray:
     True
     """
     # Edge lengths are checked on the kernel's own output (one pass fewer than as_polygon's check).
-    c = as_polygon(c, check_edges=False)
+    closed = check_closed(closed)
+    c = as_polygon(c, check_edges=False, closed=closed)
     u = as_vertex_field(u, c.shape, "u")
     scale = float(np.abs(c).max())
-    _check_mean_zero(c, "c", scale)
+    _check_mean_zero(c, "c", scale, closed)
     # Means below 1e-10 * max(|u|, 1e-4 |c|) count as round-off (e.g. u = pi_1 of a constant).
-    _check_mean_zero(u, "u", max(float(np.abs(u).max()), 1e-4 * scale))
-    acc, ell = _acceleration_cm(np.ascontiguousarray(c.T), np.ascontiguousarray(u.T))
-    check_edge_lengths(ell, scale, "c")
+    _check_mean_zero(u, "u", max(float(np.abs(u).max()), 1e-4 * scale), closed)
+    acc, ell = _acceleration_cm(np.ascontiguousarray(c.T), np.ascontiguousarray(u.T), closed)
+    check_edge_lengths(ell, scale, "c", closed)
     return acc.T.copy()
 
 
@@ -172,7 +189,8 @@ class GeodesicResult:
     c, u : ndarray, shape (T, n, d)
         Mean-zero positions and velocities.
     energy : ndarray, shape (T,)
-        :math:`G_c(c_t, c_t)`, constant along a geodesic.
+        :math:`G_c(c_t, c_t)` (:math:`\\ell_c G_c(c_t, c_t)` for ``scale_invariant=False``),
+        constant along a geodesic.
     status : str
         ``"completed"``, ``"edge_collapse"`` (an edge shrank to zero length: the curve
         leaves the immersions at ``t_stop``) or ``"solver_failure"``.
@@ -188,6 +206,8 @@ class GeodesicResult:
         zero energy and does not enter the geodesic of shapes.
     nfev : int
         Number of right-hand-side evaluations.
+    closed, scale_invariant : bool
+        The options the geodesic was computed with.
     """
 
     t: np.ndarray
@@ -200,6 +220,8 @@ class GeodesicResult:
     centroid: np.ndarray
     drift: np.ndarray
     nfev: int
+    closed: bool = True
+    scale_invariant: bool = True
     solver: object = field(default=None, repr=False)
 
     @property
@@ -213,8 +235,9 @@ def _power_of_two(x: float) -> float:
     return float(np.ldexp(1.0, int(np.frexp(x)[1]) - 1))
 
 
-def shoot(c0, u0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = "DOP853",
-          collapse_tol: float = 1e-8, max_nfev: int = MAX_NFEV, **solver_options) -> GeodesicResult:
+def shoot(c0, u0, t, *, closed: bool = True, scale_invariant: bool = True, rtol: float = 1e-10,
+          atol: float = 1e-12, method: str = "DOP853", collapse_tol: float = 1e-8, max_nfev: int = MAX_NFEV,
+          **solver_options) -> GeodesicResult:
     r"""Solve the geodesic equation (Theorem 4.8) from ``(c0, u0)`` with ``solve_ivp``.
 
     Parameters
@@ -225,6 +248,12 @@ def shoot(c0, u0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = 
         Initial velocity (its mean is removed: a translation has zero energy).
     t : array_like, shape (T,)
         Strictly increasing output times; ``t[0]`` is the initial time.
+    closed : bool
+        ``False``: an open polygon (Remark 4.4); centroids are then trapezoid-weighted
+        (:func:`curvelib.centroid`).
+    scale_invariant : bool
+        ``True`` (default): geodesics of :math:`G`.  ``False``: geodesics of the metric without
+        the :math:`1/\ell_c` factor, :math:`\ell_c G` (:mod:`curvelib.unscaled`).
     rtol, atol : float
         Tolerances of :func:`scipy.integrate.solve_ivp`; ``atol`` is relative to the
         initial length of the curve, so results do not depend on its scale.
@@ -274,7 +303,8 @@ def shoot(c0, u0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = 
     True
     """
     check_solver_options(solver_options, "shoot")
-    c0 = as_polygon(c0, "c0")
+    closed, scale_invariant = check_closed(closed), _check_bool(scale_invariant, "scale_invariant")
+    c0 = as_polygon(c0, "c0", closed=closed)
     u0 = as_vertex_field(u0, c0.shape, "u0")
     t = as_times(t)
     check_tolerances(rtol, atol)
@@ -283,7 +313,7 @@ def shoot(c0, u0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = 
     # geodesic of (c0, u0) at time t is p times the normalised one at time q t.
     p = _power_of_two(float(np.abs(c0).max()))
     c0, u0 = c0 / p, u0 / p
-    centroid, drift = kern.column_mean(c0), kern.column_mean(u0)
+    centroid, drift = kern.centroid(c0, closed), kern.centroid(u0, closed)
     c0, u0 = c0 - centroid, u0 - drift
     u_max = float(np.abs(u0).max())
     q = _power_of_two(u_max) if u_max > 0 else 1.0
@@ -293,16 +323,20 @@ def shoot(c0, u0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = 
     if not np.all(np.isfinite(tau)):
         raise ValueError(f"t spans {float(t[-1] - t[0]):.3g} at a speed of about {u_max * p:.3g}: the "
                          "geodesic's time scale exceeds the floating-point range; request shorter times")
-    scale = float(kern.lengths(kern.edges(c0)).sum())
-    nd = n * d
-    workspace = AccelerationKernel(d, n)
+    scale = float(kern.lengths(kern.edges(c0, closed)).sum())
+    nd, ne = n * d, n if closed else n - 1
+    if scale_invariant:
+        workspace = AccelerationKernel(d, n, closed)
+    else:
+        def workspace(c, u):
+            return unscaled_acceleration(c.T, u.T, closed)[0].T, None
 
     def rhs(_t, y):
         acc, _ = workspace(y[:nd].reshape(d, n), y[nd:].reshape(d, n))
         return np.concatenate((y[nd:], acc.ravel()))
 
     def edge_lengths(y):
-        return kern.lengths_cm(kern.edge_diff_cm(y[:nd].reshape(d, n), np.empty((d, n))))
+        return kern.lengths_cm(kern.edge_diff_cm(y[:nd].reshape(d, n), np.empty((d, ne))))
 
     # The state is coordinate-major, (c^T, u^T) flattened, so that the kernel streams rows.
     y0 = np.concatenate((c0.T.ravel(), u0.T.ravel()))
@@ -311,11 +345,20 @@ def shoot(c0, u0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = 
                     collapse_tol=collapse_tol, max_nfev=max_nfev, time_scale=q, **options)
     c = np.ascontiguousarray(run.y[:, :nd].reshape(-1, d, n).transpose(0, 2, 1))
     u = np.ascontiguousarray(run.y[:, nd:].reshape(-1, d, n).transpose(0, 2, 1))
-    # G is scale-invariant and quadratic in the velocity: the energy of (p c, p q u) is q^2 that of (c, u)
-    # (Python floats: a physical energy beyond the float range is inf, without a warning).
-    energies = [q * q * float(e) for e in np.asarray(energy(c, u), dtype=float).reshape(-1)]
+    # G is scale-invariant and quadratic in the velocity: the energy of (p c, p q u) is q^2 that of (c, u);
+    # l_c G has one factor p more (Python floats: an energy beyond the float range is inf, without a warning).
+    factor = q * q * (1.0 if scale_invariant else p)
+    energies = [factor * float(e) for e in np.asarray(energy(c, u, closed=closed), dtype=float).reshape(-1)]
+    if not scale_invariant:
+        energies = [e * float(kern.lengths(kern.edges(ci, closed)).sum()) for e, ci in zip(energies, c)]
     with np.errstate(over="ignore"):
         c, u = c * p, u * (p * q)
     return GeodesicResult(t=run.t / q, c=c, u=u, energy=np.array(energies), status=run.status, message=run.message,
                           t_stop=run.t_stop / q, centroid=centroid * p, drift=drift * p, nfev=run.nfev,
-                          solver=run.solver)
+                          closed=closed, scale_invariant=scale_invariant, solver=run.solver)
+
+
+def _check_bool(value, name: str) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, got {value!r}")
+    return bool(value)

@@ -7,6 +7,13 @@ r"""The scale-invariant :math:`H^1` metric on polygons and its inverse (Theorem 
 Velocities ``h, k`` and covectors ``alpha, beta`` are vertex arrays of shape ``(n, d)``.
 Everything is O(n) except :func:`extended_cometric`, which returns the dense
 ``(n, n)`` matrix of Lemma 5.4 for figures and checks.
+
+Every function takes ``closed=False`` for open polygons (Remark 4.4): ``n`` vertices at
+:math:`\theta^i = 2\pi i/(n-1)`, the ``n - 1`` edges between consecutive vertices, the same
+formulas without the closing edge, :math:`\pi_0` the identity, and the section of the quotient
+by translations :math:`\int_0^{2\pi} h\,d\theta = 0` (trapezoid weights
+:math:`(\frac12, 1, \dots, 1, \frac12)/(n-1)` on the vertices).  The book's chapter "Open curves
+and rotations" derives the open forms of Lemma 3.4, Theorem 3.5 and Lemma 5.4.
 """
 
 from __future__ import annotations
@@ -14,18 +21,18 @@ from __future__ import annotations
 import numpy as np
 
 from . import _kernels as kern
-from ._validation import as_polygon, as_vertex_field, check_edge_lengths, check_sum_zero
+from ._validation import as_polygon, as_vertex_field, check_closed, check_edge_lengths, check_sum_zero
 
 __all__ = ["metric", "momentum", "cometric", "extended_cometric", "velocity"]
 
 
-def _validated(c, *fields):
-    c = as_polygon(c)
+def _validated(c, *fields, closed=True):
+    c = as_polygon(c, closed=closed)
     out = [as_vertex_field(f, c.shape, name) for name, f in fields]
     return (c, *out)
 
 
-def metric(c, h, k) -> float:
+def metric(c, h, k, *, closed: bool = True) -> float:
     r"""The metric :math:`G_c(h, k)` of Theorem 3.5.
 
     Parameters
@@ -35,6 +42,8 @@ def metric(c, h, k) -> float:
     h, k : array_like, shape (n, d)
         Tangent vectors (vertex velocities).  Adding a constant to ``h`` or ``k`` does
         not change the value: the form is degenerate along translations.
+    closed : bool
+        ``False`` for an open polygon (Remark 4.4): the sum runs over its ``n - 1`` edges.
 
     Returns
     -------
@@ -51,17 +60,18 @@ def metric(c, h, k) -> float:
     >>> round(cl.metric(c, c, c), 12), round(cl.metric(c, c @ [[0, 1], [-1, 0]], c @ [[0, 1], [-1, 0]]), 12)
     (1.0, 1.0)
     """
-    c, h, k = _validated(c, ("h", h), ("k", k))
-    ell = kern.lengths(kern.edges(c))
-    return float(np.einsum("ij,ij,i->", kern.edges(h), kern.edges(k), 1.0 / ell) / ell.sum())
+    c, h, k = _validated(c, ("h", h), ("k", k), closed=closed)
+    ell = kern.lengths(kern.edges(c, closed))
+    return float(np.einsum("ij,ij,i->", kern.edges(h, closed), kern.edges(k, closed), 1.0 / ell) / ell.sum())
 
 
-def momentum(c, h) -> np.ndarray:
+def momentum(c, h, *, closed: bool = True) -> np.ndarray:
     r"""The momentum map :math:`\check G_c(h)` of Theorem 3.5.
 
     :math:`(\check G_c h)^i = \frac1{\ell_c}\Big(\frac{h^i-h^{i-1}}{\ell^{i-1}} - \frac{h^{i+1}-h^i}{\ell^i}\Big)`,
     i.e. :math:`\frac1{\ell_c} D_s^*(D_s h\, ds)`.  The result (shape ``(n, d)``) always
-    has zero sum, and ``(momentum(c, h) * k).sum() == metric(c, h, k)``.
+    has zero sum, and ``(momentum(c, h) * k).sum() == metric(c, h, k)``.  For an open polygon
+    (``closed=False``) the terms of the missing edges (before vertex 0, after vertex n - 1) are 0.
 
     Examples
     --------
@@ -72,18 +82,21 @@ def momentum(c, h) -> np.ndarray:
     >>> bool(np.isclose((cl.momentum(c, h) * k).sum(), cl.metric(c, h, k)))
     True
     """
-    c, h = _validated(c, ("h", h))
-    ell = kern.lengths(kern.edges(c))
-    return kern.d_s_adjoint(ell, kern.edges(h)) / ell.sum()
+    c, h = _validated(c, ("h", h), closed=closed)
+    ell = kern.lengths(kern.edges(c, closed))
+    return kern.d_s_adjoint(ell, kern.edges(h, closed), closed) / ell.sum()
 
 
-def cometric(c, alpha, beta) -> float:
+def cometric(c, alpha, beta, *, closed: bool = True) -> float:
     r"""The cometric :math:`G_c^{-1}(\alpha, \beta)` of Theorem 3.5.
 
     .. math:: G^{-1}_c(\alpha,\beta) = \sum_{i,j}\big(\lambda^1\lambda^{\max(i,j)} - \lambda^i\lambda^j\big)\langle\alpha^i,\beta^j\rangle
 
     evaluated in O(n) as :math:`\ell_c\sum_k \ell^k\langle a^k, b^k\rangle` with
-    :math:`a = (D_s^*)^{-1}\alpha/ds` (proof of Theorem 3.5, Lemma B.2).
+    :math:`a = (D_s^*)^{-1}\alpha/ds` (proof of Theorem 3.5, Lemma B.2).  For an open polygon
+    (``closed=False``) :math:`a^k = -\sum_{j\le k}\alpha^j` and the weights are
+    :math:`\lambda^1\lambda^{\max(i,j)}` (0 at the last vertex): the closing condition, which
+    contributes :math:`-\lambda^i\lambda^j`, is absent.
 
     Parameters
     ----------
@@ -92,6 +105,8 @@ def cometric(c, alpha, beta) -> float:
         Covectors in :math:`T^*\mathcal{PI}^1_0`, i.e. with zero sum over the vertices;
         a ``ValueError`` is raised otherwise.  For arbitrary covectors use
         :func:`extended_cometric` or :func:`velocity`.
+    closed : bool
+        ``False`` for an open polygon (Remark 4.4).
 
     Examples
     --------
@@ -105,16 +120,19 @@ def cometric(c, alpha, beta) -> float:
     >>> bool(np.isclose(cl.cometric(c, alpha, alpha), cl.metric(c, h, h)))
     True
     """
-    c, alpha, beta = _validated(c, ("alpha", alpha), ("beta", beta))
+    c, alpha, beta = _validated(c, ("alpha", alpha), ("beta", beta), closed=closed)
     check_sum_zero(alpha, None, "alpha", "T*PI^1_0")
     check_sum_zero(beta, None, "beta", "T*PI^1_0")
-    ell = kern.lengths(kern.edges(c))
-    a = kern.d_s_adjoint_inverse_over_ds(ell, alpha)
-    b = kern.d_s_adjoint_inverse_over_ds(ell, beta)
+    ell = kern.lengths(kern.edges(c, closed))
+    if closed:
+        a = kern.d_s_adjoint_inverse_over_ds(ell, alpha)
+        b = kern.d_s_adjoint_inverse_over_ds(ell, beta)
+    else:   # D_s h = -l_c A on each edge, A the prefix sums: no closing condition to enforce
+        a, b = np.cumsum(alpha, axis=0)[:-1], np.cumsum(beta, axis=0)[:-1]
     return float(ell.sum() * np.einsum("i,ij,ij->", ell, a, b))
 
 
-def extended_cometric(c) -> np.ndarray:
+def extended_cometric(c, *, closed: bool = True) -> np.ndarray:
     r"""The scalar weights :math:`K_{ij}(c)` of the extended cometric (Lemma 5.4).
 
     .. math::
@@ -132,14 +150,24 @@ def extended_cometric(c) -> np.ndarray:
     Dense by nature: O(n^2) memory.  To apply :math:`K_c` to a covector use
     :func:`velocity`, which is O(n).
 
+    For an open polygon (``closed=False``, Remark 4.4) the same Definition 5.1 with the open
+    section :math:`w^T h = 0` (trapezoid weights ``w``, summing to 1) gives
+    :math:`K = Q K^0 Q^T` with :math:`K^0_{ij} = \lambda^1\lambda^{\max(i,j)}` (0-based:
+    :math:`\lambda^{n-1} = 0`) and :math:`Q = I - \mathbb 1 w^T`, i.e.
+    :math:`K_{ij} = K^0_{ij} - (K^0w)_i - (K^0w)_j + w^TK^0w`.  It is not the pseudo-inverse of the
+    momentum matrix :math:`M` (its kernel is :math:`w`, not the constants) but the inverse with
+    :math:`KM = I - \mathbb 1w^T` and :math:`MK = I - w\mathbb 1^T`.
+
     Parameters
     ----------
     c : array_like, shape (n, d)
+    closed : bool
 
     Returns
     -------
     ndarray, shape (n, n)
-        Symmetric, positive semi-definite, with the constant vector in its kernel.
+        Symmetric, positive semi-definite, with the constant vector (closed) or the section
+        weights (open) in its kernel.
 
     Examples
     --------
@@ -151,9 +179,14 @@ def extended_cometric(c) -> np.ndarray:
     >>> bool(np.allclose(K @ cl.momentum(c, h), h - h.mean(axis=0))), bool(np.allclose(K @ np.ones(5), 0))
     (True, True)
     """
-    c = as_polygon(c)
+    c = as_polygon(c, closed=closed)
     n = c.shape[0]
-    ell = kern.lengths(kern.edges(c))
+    ell = kern.lengths(kern.edges(c, closed))
+    if not closed:
+        lam = np.append(kern.tail_sums(ell), 0.0)          # lambda^i for vertices 0..n-1
+        K0 = lam[0] * lam[np.maximum.outer(np.arange(n), np.arange(n))]
+        K0w = K0 @ kern.section_weights(n, closed=False)
+        return K0 - K0w[:, None] - K0w[None, :] + kern.section_weights(n, closed=False) @ K0w
     idx = np.arange(1, n + 1)
     lam = kern.tail_sums(ell)
     kap = kern.tail_sums(idx * ell)
@@ -166,7 +199,7 @@ def extended_cometric(c) -> np.ndarray:
     return K
 
 
-def velocity(c, alpha) -> np.ndarray:
+def velocity(c, alpha, *, closed: bool = True) -> np.ndarray:
     r"""Apply the extended cometric: :math:`\check K_c\alpha` (Definition 5.1, Lemma 5.2).
 
     :math:`\check K_c = \iota_1\circ(\check G_c|_{\mathcal P^1_0})^{-1}\circ\iota_1^*`.
@@ -181,12 +214,16 @@ def velocity(c, alpha) -> np.ndarray:
     c : array_like, shape (n, d)
     alpha : array_like, shape (n, d)
         Any covector (its sum need not vanish; only its zero-sum part matters).
+    closed : bool
+        ``False`` for an open polygon (Remark 4.4): :math:`\iota_1^*\alpha = \alpha - w\sum_i\alpha^i`
+        with the trapezoid weights ``w`` of the open section, and :math:`D_s h = -\ell_c A` with the
+        prefix sums ``A`` (no closing condition).
 
     Returns
     -------
     ndarray, shape (n, d)
-        The mean-zero velocity ``h`` with ``momentum(c, h) == alpha - alpha.mean(0)``;
-        equals ``extended_cometric(c) @ alpha``.
+        The velocity ``h`` with centroid zero (vertex mean; trapezoid mean if open) and
+        ``momentum(c, h) == iota_1^* alpha``; equals ``extended_cometric(c) @ alpha``.
 
     Examples
     --------
@@ -197,9 +234,10 @@ def velocity(c, alpha) -> np.ndarray:
     >>> bool(np.allclose(cl.velocity(c, alpha), cl.extended_cometric(c) @ alpha))
     True
     """
-    c = as_polygon(c, check_edges=False)        # the edges are checked below, on the kernel's lengths
+    closed = check_closed(closed)
+    c = as_polygon(c, check_edges=False, closed=closed)    # the edges are checked below, on the kernel's lengths
     alpha = as_vertex_field(alpha, c.shape, "alpha")
     cT = np.ascontiguousarray(c.T)
-    ell = kern.lengths_cm(kern.edge_diff_cm(cT, np.empty_like(cT)))
-    check_edge_lengths(ell, float(np.abs(cT).max()), "c")
-    return kern.velocity_cm(ell, np.array(alpha.T, order="C")).T
+    ell = kern.lengths_cm(kern.edge_diff_cm(cT, np.empty((cT.shape[0], cT.shape[1] - (not closed)))))
+    check_edge_lengths(ell, float(np.abs(cT).max()), "c", closed)
+    return kern.velocity_cm(ell, np.array(alpha.T, order="C"), closed).T

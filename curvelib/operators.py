@@ -38,22 +38,25 @@ __all__ = [
 ]
 
 # --------------------------------------------------------------------------- public API
-def edge_vectors(c) -> np.ndarray:
-    """Edge vectors :math:`c^{i+1} - c^i` of a closed polygon (Definition 3.1).
+def edge_vectors(c, *, closed: bool = True) -> np.ndarray:
+    """Edge vectors :math:`c^{i+1} - c^i` of a polygon (Definition 3.1).
 
     Parameters
     ----------
     c : array_like, shape (n, d)
+    closed : bool
+        ``True`` (default): a closed polygon with ``n`` edges.  ``False``: an open polygon
+        with the ``n - 1`` edges between consecutive vertices (Remark 4.4).
 
     Returns
     -------
-    ndarray, shape (n, d)
+    ndarray, shape (n, d) or (n - 1, d)
         Row ``i`` is ``c[(i + 1) % n] - c[i]``.
     """
-    return kern.edges(as_polygon(c, check_edges=False))
+    return kern.edges(as_polygon(c, check_edges=False, closed=closed), closed)
 
 
-def edge_lengths(c) -> np.ndarray:
+def edge_lengths(c, *, closed: bool = True) -> np.ndarray:
     r"""Edge lengths :math:`\ell^i = |c^{i+1} - c^i|` (Definition 3.1), shape ``(n,)``.
 
     Examples
@@ -62,13 +65,15 @@ def edge_lengths(c) -> np.ndarray:
     >>> import curvelib as cl
     >>> cl.edge_lengths([[0.0, 0.0], [3.0, 0.0], [3.0, 4.0]])
     array([3., 4., 5.])
+    >>> cl.edge_lengths([[0.0, 0.0], [3.0, 0.0], [3.0, 4.0]], closed=False)
+    array([3., 4.])
     """
-    return kern.lengths(kern.edges(as_polygon(c, check_edges=False)))
+    return kern.lengths(kern.edges(as_polygon(c, check_edges=False, closed=closed), closed))
 
 
-def curve_length(c) -> float:
-    r"""Length :math:`\ell_c = \sum_i \ell^i = \lambda^1` of a closed polygon."""
-    return float(edge_lengths(c).sum())
+def curve_length(c, *, closed: bool = True) -> float:
+    r"""Length :math:`\ell_c = \sum_i \ell^i = \lambda^1` of a polygon (``closed`` as in :func:`edge_vectors`)."""
+    return float(edge_lengths(c, closed=closed).sum())
 
 
 def tail_sums(c) -> np.ndarray:

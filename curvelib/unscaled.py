@@ -22,57 +22,48 @@ from __future__ import annotations
 import numpy as np
 
 from . import _kernels as kern
-from ._integrate import integrate
-from ._validation import as_polygon, as_times, as_vertex_field
+from ._validation import as_polygon, as_vertex_field
 from .metric import metric
 
 __all__ = ["unscaled_metric", "unscaled_geodesic_acceleration", "unscaled_shoot"]
 
 
-def unscaled_metric(c, h, k) -> float:
+def unscaled_metric(c, h, k, *, closed: bool = True) -> float:
     r""":math:`\tilde G_c(h,k) = \ell_c\,G_c(h,k)` (introduction of the paper, non scale-invariant :math:`H^1`)."""
-    c = as_polygon(c)
-    return float(kern.lengths(kern.edges(c)).sum() * metric(c, h, k))
+    c = as_polygon(c, closed=closed)
+    return float(kern.lengths(kern.edges(c, closed)).sum() * metric(c, h, k, closed=closed))
 
 
-def _acceleration(c, u):
-    e, du = kern.edges(c), kern.edges(u)
+def unscaled_acceleration(c, u, closed=True):
+    """The acceleration on validated ``(n, d)`` arrays (no checks); used by :func:`curvelib.shoot`."""
+    e, du = kern.edges(c, closed), kern.edges(u, closed)
     ell = kern.lengths(e)
     ell2 = ell**2
-    dE_dc = kern.d_s_adjoint(ell, (-0.5 * np.einsum("ij,ij->i", du, du) / ell2)[:, None] * e)
-    dM_u = kern.d_s_adjoint(ell, (-np.einsum("ij,ij->i", e, du) / ell2)[:, None] * du)
-    return kern.velocity(ell, dE_dc - dM_u) / ell.sum()
+    dE_dc = kern.d_s_adjoint(ell, (-0.5 * np.einsum("ij,ij->i", du, du) / ell2)[:, None] * e, closed)
+    dM_u = kern.d_s_adjoint(ell, (-np.einsum("ij,ij->i", e, du) / ell2)[:, None] * du, closed)
+    return kern.velocity(ell, dE_dc - dM_u, closed) / ell.sum(), ell
 
 
-def unscaled_geodesic_acceleration(c, u) -> np.ndarray:
-    r"""Acceleration of a geodesic of :math:`\tilde G` through the polygon ``c`` with velocity ``u`` (both ``(n, d)``, mean zero).
+def unscaled_geodesic_acceleration(c, u, *, closed: bool = True) -> np.ndarray:
+    r"""Acceleration of a geodesic of :math:`\tilde G` through the polygon ``c`` with velocity ``u`` (both ``(n, d)``).
 
-    Returns the mean-zero ``(n, d)`` array; O(n).  Unlike Theorem 4.8 for :math:`G`, it does
-    not depend on the position of the centroid.
+    Returns the ``(n, d)`` array with centroid zero; O(n).  Unlike Theorem 4.8 for :math:`G`, it
+    does not depend on the position of the centroid.  ``closed=False``: an open polygon (Remark 4.4).
     """
-    c = as_polygon(c)
+    c = as_polygon(c, closed=closed)
     u = as_vertex_field(u, c.shape, "u")
-    return _acceleration(c, u - u.mean(axis=0))
+    return unscaled_acceleration(c, u, closed)[0]
 
 
-def unscaled_shoot(c0, u0, t, *, rtol=1e-10, atol=1e-12):
-    r"""Geodesic of :math:`\tilde G` from ``(c0, u0)`` at times ``t`` with ``solve_ivp`` (DOP853).
+def unscaled_shoot(c0, u0, t, *, rtol=1e-10, atol=1e-12, closed: bool = True):
+    r"""Geodesic of :math:`\tilde G` from ``(c0, u0)`` at times ``t``: ``curvelib.shoot(..., scale_invariant=False)``.
 
-    Returns ``(t, c)`` with ``c`` of shape ``(T, n, d)``, mean zero; raises ``RuntimeError`` if
-    the solver fails (e.g. an edge collapses).
+    Returns ``(t, c)`` with ``c`` of shape ``(T, n, d)``, centroid zero; raises ``RuntimeError`` if
+    the solver stops (e.g. an edge collapses).
     """
-    c0 = as_polygon(c0, "c0")
-    u0 = as_vertex_field(u0, c0.shape, "u0")
-    t = as_times(t)
-    n, d = c0.shape
-    c0, u0 = c0 - c0.mean(axis=0), u0 - u0.mean(axis=0)
-    scale = float(kern.lengths(kern.edges(c0)).sum())
+    from .geodesic import shoot      # geodesic imports this module's acceleration
 
-    def rhs(_t, y):
-        c, u = y[: n * d].reshape(n, d), y[n * d:].reshape(n, d)
-        return np.concatenate((u.ravel(), _acceleration(c, u).ravel()))
-
-    run = integrate(rhs, t, np.concatenate((c0.ravel(), u0.ravel())), rtol=rtol, atol=atol * scale, method="DOP853")
-    if run.status != "completed":
-        raise RuntimeError(run.message)
-    return run.t, run.y[:, : n * d].reshape(-1, n, d)
+    geo = shoot(c0, u0, t, rtol=rtol, atol=atol, closed=closed, scale_invariant=False)
+    if not geo.success:
+        raise RuntimeError(geo.message)
+    return geo.t, geo.c

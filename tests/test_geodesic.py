@@ -176,8 +176,8 @@ def test_solver_budget_stops_a_runaway_geodesic():
                                       (cl.lddmm_shoot, "lddmm")])
 def test_unknown_keywords_are_a_type_error(fn, args):
     c0, u0 = cl.self_intersection_8()
-    with pytest.raises(TypeError, match="unexpected keyword argument.*'closed'"):
-        fn(c0, u0, [0.0, 1.0], closed=False)
+    with pytest.raises(TypeError, match="unexpected keyword argument.*'clsoed'"):
+        fn(c0, u0, [0.0, 1.0], clsoed=False)
     with pytest.raises(ValueError, match="max_nfev must be a positive integer"):
         fn(c0, u0, [0.0, 1.0], max_nfev=0)
 

@@ -13,7 +13,7 @@ U = np.array([[0.0, 1], [-1, 0], [0, -1], [1, 0]])
     "c, exc, pattern",
     [
         (np.zeros((4,)), ValueError, r"c must have shape \(n, d\)"),
-        (np.zeros((2, 2)) + [[0, 0], [1, 0]], ValueError, "at least 3 vertices"),
+        (np.zeros((2, 2)) + [[0, 0], [1, 0]], ValueError, "at least 3, got n = 2"),
         (np.arange(4.0)[:, None], ValueError, "dimension d >= 2"),
         (np.where(np.eye(4, 2) > 0, np.nan, SQUARE), ValueError, "c must be finite"),
         (np.where(np.eye(4, 2) > 0, np.inf, SQUARE), ValueError, "c must be finite"),
