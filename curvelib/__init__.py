@@ -7,7 +7,7 @@ shape ``(n, d)``; see :mod:`curvelib.operators` for the conventions.
 
 import importlib
 
-from . import examples, planar, solitons, topology, unscaled
+from . import examples, planar, rotations, solitons, topology, unscaled
 from .conservation import angular_momentum, energy, linear_momentum, scaling_momentum
 from .examples import self_intersection, self_intersection_8, subdivide
 from .geodesic import GeodesicResult, geodesic_acceleration, shoot
@@ -28,6 +28,7 @@ from .lddmm import (
 )
 from .metric import cometric, extended_cometric, metric, momentum, velocity
 from .operators import (
+    centroid,
     curve_length,
     d_s,
     d_s_adjoint,
@@ -42,6 +43,7 @@ from .operators import (
     times_ds,
 )
 from .planar import exact_planar_geodesic
+from .rotations import horizontal_projection, rotation_generators, vertical_norm, vertical_space
 from .solitons import grid, pair_momentum, point_masses
 from .topology import (
     close_far_pair,
@@ -70,16 +72,16 @@ def __dir__():
 
 __all__ = [
     # modules
-    "examples", "planar", "solitons", "topology", "unscaled",
+    "examples", "planar", "rotations", "solitons", "topology", "unscaled",
     # Sections 2-3: operators, metric, cometric
-    "curve_length", "d_s", "d_s_adjoint", "d_s_adjoint_inverse", "d_s_inverse", "divide_ds", "edge_lengths",
+    "centroid", "curve_length", "d_s", "d_s_adjoint", "d_s_adjoint_inverse", "d_s_inverse", "divide_ds", "edge_lengths",
     "edge_vectors", "pi_0", "pi_1", "tail_sums", "times_ds", "metric", "momentum", "cometric",
     "extended_cometric", "velocity",
     # Sections 4-5: geodesics, solitons, Hamiltonian flow, conservation laws
     "GeodesicResult", "geodesic_acceleration", "shoot", "HamiltonianResult", "hamiltonian",
     "hamiltonian_gradient", "shoot_hamiltonian", "energy", "linear_momentum", "angular_momentum",
     "scaling_momentum", "grid", "point_masses", "pair_momentum", "self_intersection", "self_intersection_8",
-    "subdivide", "winding_number", "turning_number", "self_intersections", "min_nonadjacent_distance", "close_far_pair",
+    "subdivide", "horizontal_projection", "vertical_space", "vertical_norm", "rotation_generators", "winding_number", "turning_number", "self_intersections", "min_nonadjacent_distance", "close_far_pair",
     # Sections 6-7: landmarks and the basic mapping
     "LDDMMResult", "gaussian_kernel", "lddmm_hamiltonian", "lddmm_gradient", "lddmm_shoot",
     "momentum_from_velocity", "min_pairwise_distance", "exact_planar_geodesic",

@@ -23,7 +23,7 @@ from .planar import SmoothGeodesic, exact_planar_geodesic, exact_smooth_geodesic
 __all__ = ["w1inf_error", "convergence_study", "ConvergenceStudy", "polygon_convergence_study", "observed_rate"]
 
 
-def w1inf_error(theta, c, c_theta, polygon) -> float:
+def w1inf_error(theta, c, c_theta, polygon, *, closed: bool = True) -> float:
     r""":math:`\|c - c^{(n)}\|_{L^\infty} + \|c_\theta - c^{(n)}_\theta\|_{L^\infty}` on the grid ``theta``.
 
     Parameters
@@ -36,6 +36,9 @@ def w1inf_error(theta, c, c_theta, polygon) -> float:
         Vertices of the piecewise linear curve at :math:`\theta^i = 2\pi i/n`.  Its
         derivative is the constant :math:`(c^{i+1}-c^i)/\Delta\theta` on each edge, taken
         exactly; its values are interpolated linearly.
+    closed : bool
+        ``False``: an open polygon, vertices at :math:`2\pi i/(n-1)`, on the grid
+        :math:`2\pi j/(m-1)` of ``m`` points including :math:`2\pi`.
 
     Returns
     -------
@@ -43,9 +46,9 @@ def w1inf_error(theta, c, c_theta, polygon) -> float:
         The sup norms use the Euclidean norm of :math:`\mathbb R^2` at each point.
     """
     p = as_real_array(polygon, "polygon")
-    n = len(p)
-    dtheta = 2 * np.pi / n
-    edge = np.minimum((theta // dtheta).astype(int), n - 1)
+    ne = len(p) - (not closed)
+    dtheta = 2 * np.pi / ne
+    edge = np.minimum((theta // dtheta).astype(int), ne - 1)
     s = (theta - edge * dtheta) / dtheta
     e = np.roll(p, -1, axis=0) - p
     values = p[edge] + s[:, None] * e[edge]
@@ -90,18 +93,18 @@ def observed_rate(ns, errors) -> float:
     return float(-np.polyfit(np.log(np.asarray(ns, float)), np.log(np.asarray(errors, float)), 1)[0])
 
 
-def _study(ns, times, theta, ref_c, ref_ct, c_init, u_init, rtol, atol, reference):
+def _study(ns, times, theta, ref_c, ref_ct, c_init, u_init, rtol, atol, reference, closed=True):
     """Shoot the subsampled initial data for each n and compare with the reference on the fine grid."""
-    m = len(theta)
+    m = len(theta) - (not closed)          # grid intervals
     rows = []
     for n in ns:
-        idx = np.arange(n) * (m // n)
+        idx = np.arange(n) * (m // (n - (not closed)))
         start = _time.perf_counter()
-        geo = shoot(c_init[idx], u_init[idx], times, rtol=rtol, atol=atol)
+        geo = shoot(c_init[idx], u_init[idx], times, rtol=rtol, atol=atol, closed=closed)
         runtime = _time.perf_counter() - start
         if not geo.success:
             raise RuntimeError(f"n = {n}: {geo.message}")
-        errs = [w1inf_error(theta, ref_c[k], ref_ct[k], geo.c[k]) for k in range(len(times))]
+        errs = [w1inf_error(theta, ref_c[k], ref_ct[k], geo.c[k], closed=closed) for k in range(len(times))]
         vertex = np.linalg.norm(geo.c[-1] - ref_c[-1][idx], axis=1).max()
         rows.append((errs[-1], max(errs), vertex, errs[0], runtime))
     error_T, error_sup, vertex_error, initial_error, runtime = map(np.array, zip(*rows))
@@ -112,16 +115,19 @@ def _study(ns, times, theta, ref_c, ref_ct, c_init, u_init, rtol, atol, referenc
                             initial_error=initial_error, runtime=runtime, rates=rates, reference=reference)
 
 
-def _check_grid(ns, m):
+def _check_grid(ns, m, closed=True):
     ns = np.asarray(ns, dtype=int)
     if ns.ndim != 1 or ns.size == 0 or np.any(ns < 3):
         raise ValueError(f"ns must be a non-empty list of integers >= 3, got {ns}")
-    if np.any(m % ns):
-        raise ValueError(f"the fine grid m = {m} must be a multiple of every n in ns = {ns.tolist()}")
+    edges = ns - (not closed)
+    if np.any(m % edges):
+        what = "every n in ns" if closed else "every n - 1 (the edges of open polygons) for ns"
+        raise ValueError(f"the fine grid m = {m} must be a multiple of {what} = {ns.tolist()}")
     return ns
 
 
-def convergence_study(curve, velocity, ns, T, *, n_times=5, m=None, rtol=1e-11, atol=1e-13) -> ConvergenceStudy:
+def convergence_study(curve, velocity, ns, T, *, closed=True, n_times=5, m=None, rtol=1e-11,
+                      atol=1e-13) -> ConvergenceStudy:
     r"""Measure how geodesics of piecewise linear interpolants converge to the exact geodesic (d = 2).
 
     For each ``n``, the initial curve and velocity are interpolated at :math:`\theta^i = 2\pi i/n`
@@ -132,24 +138,27 @@ def convergence_study(curve, velocity, ns, T, *, n_times=5, m=None, rtol=1e-11, 
     Parameters
     ----------
     curve, velocity : callable
-        Smooth :math:`2\pi`-periodic maps from angles ``(k,)`` to ``(k, 2)``.
+        Smooth maps from angles ``(k,)`` to ``(k, 2)``, :math:`2\pi`-periodic if closed.
     ns : sequence of int
-        Numbers of vertices; the fine grid ``m`` (default ``4 * max(ns)``) must be a multiple of each.
+        Numbers of vertices; the fine grid ``m`` (default ``4 * max(ns)``) must be a multiple of
+        each (of each ``n - 1`` for open curves).
     T : float
         Final time.
+    closed : bool
+        ``False``: open curves on :math:`[0, 2\pi]` (Remark 4.4), vertices at :math:`2\pi i/(n-1)`.
 
     Returns
     -------
     ConvergenceStudy
     """
     ns = np.asarray(ns, dtype=int)
-    m = int(m or 4 * ns.max())
-    ns = _check_grid(ns, m)
+    m = int(m or 4 * (ns.max() - (not closed)))
+    ns = _check_grid(ns, m, closed)
     times = np.linspace(0.0, as_positive_scalar(T, "T"), n_times)
-    ref = exact_smooth_geodesic(curve, velocity, times, m)
+    ref = exact_smooth_geodesic(curve, velocity, times, m, closed=closed)
     c_init = np.asarray(curve(ref.theta), dtype=float)
     u_init = np.asarray(velocity(ref.theta), dtype=float)
-    return _study(ns, times, ref.theta, ref.c, ref.c_theta, c_init, u_init, rtol, atol, ref)
+    return _study(ns, times, ref.theta, ref.c, ref.c_theta, c_init, u_init, rtol, atol, ref, closed)
 
 
 def polygon_convergence_study(c_fine, u_fine, ns, T, *, reference="exact", n_times=5, rtol=1e-11,

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import as_real_array
+from ._validation import as_real_array, check_closed
 
 __all__ = ["self_intersection", "self_intersection_8", "subdivide", "peanut", "equilateral_polygon", "bean",
            "bean_velocity", "piecewise_linear_curve"]
@@ -60,8 +60,8 @@ def self_intersection_8(t0: float = np.pi / 4):
     return subdivide(c, 2), subdivide(ct, 2)
 
 
-def subdivide(c, k: int):
-    r"""Cut every edge of a closed polygon into ``k`` equal pieces.
+def subdivide(c, k: int, *, closed: bool = True):
+    r"""Cut every edge of a polygon into ``k`` equal pieces.
 
     Vertex ``i * k + j`` of the result is :math:`c^i + \frac jk (c^{i+1} - c^i)`,
     ``j = 0, ..., k - 1``: the same piecewise linear function on a grid ``k`` times
@@ -74,10 +74,13 @@ def subdivide(c, k: int):
         Vertex arrays; leading axes (e.g. time) are kept.
     k : int
         Number of pieces per edge, ``k >= 1``; ``k = 2`` inserts the midpoints.
+    closed : bool
+        ``False``: an open polygon (Remark 4.4) with ``n - 1`` edges; the last vertex is kept, and
+        the trapezoid-weighted centroid (the :math:`d\theta`-integral) is preserved.
 
     Returns
     -------
-    ndarray, shape (..., n * k, d)
+    ndarray, shape (..., n * k, d), or (..., (n - 1) * k + 1, d) if open
 
     Examples
     --------
@@ -94,13 +97,18 @@ def subdivide(c, k: int):
         raise TypeError(f"k must be an integer, got {k!r}")
     if k < 1:
         raise ValueError(f"k must be >= 1, got {k}")
+    closed = check_closed(closed)
     c = as_real_array(c, "c")
     if c.ndim < 2:
         raise ValueError(f"c must have shape (..., n, d), got {c.shape}")
     nxt = np.roll(c, -1, axis=-2)
     s = np.arange(k) / k
     pieces = c[..., :, None, :] + s[:, None] * (nxt - c)[..., :, None, :]
-    return pieces.reshape(*c.shape[:-2], c.shape[-2] * k, c.shape[-1])
+    sub = pieces.reshape(*c.shape[:-2], c.shape[-2] * k, c.shape[-1])
+    if closed:
+        return sub
+    # the pieces of the (absent) closing edge are dropped; the last vertex closes the list
+    return np.concatenate([sub[..., :-k, :], c[..., -1:, :]], axis=-2)
 
 
 def peanut(theta, pinch=0.85):

@@ -29,35 +29,32 @@ import numpy as np
 
 from . import _kernels as kern
 from ._integrate import MAX_NFEV, check_solver_options, check_tolerances, integrate
-from ._validation import as_polygon, as_times, as_vertex_field
+from ._validation import as_polygon, as_times, as_vertex_field, check_closed
 
 __all__ = ["hamiltonian", "hamiltonian_gradient", "shoot_hamiltonian", "HamiltonianResult"]
 
 
-def _prefix_sums(alpha: np.ndarray) -> np.ndarray:
-    return np.cumsum(alpha - kern.column_mean(alpha), axis=0)
-
-
-def _hamiltonian(ell: np.ndarray, alpha: np.ndarray) -> float:
-    A = _prefix_sums(alpha)
-    s1 = ell @ A
+def _hamiltonian(ell: np.ndarray, alpha: np.ndarray, closed: bool = True) -> float:
+    A = kern.prefix_sums(alpha, closed)
+    # open polygons: no closing condition, so no -|S_1|^2 term (the cometric weights lack -lambda^i lambda^j)
+    s1 = ell @ A if closed else np.zeros(A.shape[1])
     s2 = np.einsum("i,ij,ij->", ell, A, A)
     return 0.5 * (ell.sum() * s2 - s1 @ s1)
 
 
-def _grad_c(c: np.ndarray, alpha: np.ndarray) -> np.ndarray:
-    e = kern.edges(c)
+def _grad_c(c: np.ndarray, alpha: np.ndarray, closed: bool = True) -> np.ndarray:
+    e = kern.edges(c, closed)
     ell = kern.lengths(e)
-    A = _prefix_sums(alpha)
-    s1 = ell @ A
+    A = kern.prefix_sums(alpha, closed)
+    s1 = ell @ A if closed else np.zeros(A.shape[1])
     s2 = np.einsum("i,ij,ij->", ell, A, A)
     dH_dell = 0.5 * (s2 + ell.sum() * np.einsum("ij,ij->i", A, A)) - A @ s1
     # d ell^m / d c^{m+1} = e^m / ell^m and d ell^m / d c^m = -e^m / ell^m; with
     # D_s^* beta = roll(beta/ell, 1) - beta/ell this is D_s^*(dH/dell * e).
-    return kern.d_s_adjoint(ell, dH_dell[:, None] * e)
+    return kern.d_s_adjoint(ell, dH_dell[:, None] * e, closed)
 
 
-def hamiltonian(c, alpha) -> float:
+def hamiltonian(c, alpha, *, closed: bool = True) -> float:
     r"""The Hamiltonian :math:`H(c,\alpha) = \frac12 K_c(\alpha,\alpha)` of Definition 5.1.
 
     Parameters
@@ -65,18 +62,20 @@ def hamiltonian(c, alpha) -> float:
     c : array_like, shape (n, d)
     alpha : array_like, shape (n, d)
         Any covector; only its zero-sum part enters.
+    closed : bool
+        ``False``: an open polygon (Remark 4.4), with the extended cometric of its open section.
 
     Returns
     -------
     float
         Equals ``0.5 * np.einsum("ij,ik,jk->", extended_cometric(c), alpha, alpha)``, in O(n).
     """
-    c = as_polygon(c)
+    c = as_polygon(c, closed=closed)
     alpha = as_vertex_field(alpha, c.shape, "alpha")
-    return float(_hamiltonian(kern.lengths(kern.edges(c)), alpha))
+    return float(_hamiltonian(kern.lengths(kern.edges(c, closed)), alpha, closed))
 
 
-def hamiltonian_gradient(c, alpha) -> tuple[np.ndarray, np.ndarray]:
+def hamiltonian_gradient(c, alpha, *, closed: bool = True) -> tuple[np.ndarray, np.ndarray]:
     r"""Exact gradient :math:`(\partial_c H, \partial_\alpha H)` of the Hamiltonian (Section 5).
 
     Returns
@@ -85,9 +84,9 @@ def hamiltonian_gradient(c, alpha) -> tuple[np.ndarray, np.ndarray]:
         ``dH_dalpha`` is :math:`\check K_c\alpha` (:func:`curvelib.velocity`); ``dH_dc``
         is derived analytically (module docstring), O(n).
     """
-    c = as_polygon(c)
+    c = as_polygon(c, closed=closed)
     alpha = as_vertex_field(alpha, c.shape, "alpha")
-    return _grad_c(c, alpha), kern.velocity(kern.lengths(kern.edges(c)), alpha)
+    return _grad_c(c, alpha, closed), kern.velocity(kern.lengths(kern.edges(c, closed)), alpha, closed)
 
 
 @dataclass
@@ -121,8 +120,9 @@ class HamiltonianResult:
         return self.status == "completed"
 
 
-def shoot_hamiltonian(c0, alpha0, t, *, rtol: float = 1e-10, atol: float = 1e-12, method: str = "DOP853",
-                      collapse_tol: float = 1e-8, max_nfev: int = MAX_NFEV, **solver_options) -> HamiltonianResult:
+def shoot_hamiltonian(c0, alpha0, t, *, closed: bool = True, rtol: float = 1e-10, atol: float = 1e-12,
+                      method: str = "DOP853", collapse_tol: float = 1e-8, max_nfev: int = MAX_NFEV,
+                      **solver_options) -> HamiltonianResult:
     r"""Integrate Hamilton's equations of Section 5 on all of :math:`\mathcal P^1`.
 
     Unlike :func:`curvelib.shoot`, nothing is projected: ``c0`` keeps its centroid and
@@ -137,6 +137,8 @@ def shoot_hamiltonian(c0, alpha0, t, *, rtol: float = 1e-10, atol: float = 1e-12
         Initial momentum (covector), arbitrary.
     t : array_like, shape (T,)
         Strictly increasing output times, ``t[0]`` the initial time.
+    closed : bool
+        ``False``: an open polygon (Remark 4.4); its trapezoid-weighted centroid stays fixed.
     rtol, atol : float
         ``solve_ivp`` tolerances; ``atol`` is relative to the curve's length for ``c`` and
         to ``max|alpha0|`` for ``alpha``.
@@ -165,7 +167,8 @@ def shoot_hamiltonian(c0, alpha0, t, *, rtol: float = 1e-10, atol: float = 1e-12
     (True, True)
     """
     check_solver_options(solver_options, "shoot_hamiltonian")
-    c0 = as_polygon(c0, "c0")
+    closed = check_closed(closed)
+    c0 = as_polygon(c0, "c0", closed=closed)
     alpha0 = as_vertex_field(alpha0, c0.shape, "alpha0")
     t = as_times(t)
     n, d = c0.shape
@@ -173,20 +176,20 @@ def shoot_hamiltonian(c0, alpha0, t, *, rtol: float = 1e-10, atol: float = 1e-12
 
     def rhs(_t, y):
         c, alpha = y[:nd].reshape(n, d), y[nd:].reshape(n, d)
-        dc = kern.velocity(kern.lengths(kern.edges(c)), alpha)
-        return np.concatenate((dc.ravel(), -_grad_c(c, alpha).ravel()))
+        dc = kern.velocity(kern.lengths(kern.edges(c, closed)), alpha, closed)
+        return np.concatenate((dc.ravel(), -_grad_c(c, alpha, closed).ravel()))
 
     def edge_lengths(y):
-        return kern.lengths(kern.edges(y[:nd].reshape(n, d)))
+        return kern.lengths(kern.edges(y[:nd].reshape(n, d), closed))
 
     y0 = np.concatenate((c0.ravel(), alpha0.ravel()))
-    length0 = float(kern.lengths(kern.edges(c0)).sum())
+    length0 = float(kern.lengths(kern.edges(c0, closed)).sum())
     atol_vec = np.concatenate((np.full(nd, atol * length0), np.full(nd, atol * max(np.abs(alpha0).max(), 1e-300))))
     check_tolerances(rtol, atol)
     run = integrate(rhs, t, y0, rtol=rtol, atol=atol_vec, method=method, edge_lengths=edge_lengths,
                     collapse_tol=collapse_tol, max_nfev=max_nfev, **solver_options)
     c = run.y[:, :nd].reshape(-1, n, d)
     alpha = run.y[:, nd:].reshape(-1, n, d)
-    H = np.array([_hamiltonian(kern.lengths(kern.edges(ci)), ai) for ci, ai in zip(c, alpha)])
+    H = np.array([_hamiltonian(kern.lengths(kern.edges(ci, closed)), ai, closed) for ci, ai in zip(c, alpha)])
     return HamiltonianResult(t=run.t, c=c, alpha=alpha, hamiltonian=H, status=run.status,
                              message=run.message, nfev=run.nfev, solver=run.solver)

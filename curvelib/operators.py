@@ -23,6 +23,7 @@ from . import _kernels as kern
 from ._validation import as_polygon, as_vertex_field, check_sum_zero
 
 __all__ = [
+    "centroid",
     "edge_vectors",
     "edge_lengths",
     "curve_length",
@@ -38,6 +39,24 @@ __all__ = [
 ]
 
 # --------------------------------------------------------------------------- public API
+def centroid(c, *, closed: bool = True) -> np.ndarray:
+    r"""The :math:`d\theta`-mean :math:`\frac1{2\pi}\int c\,d\theta` of a piecewise linear curve, shape ``(d,)``.
+
+    The section of the quotient by translations is centroid zero (Definition 2.1; for open
+    curves Remark 4.4).  Closed polygons: the vertex mean.  Open polygons (``closed=False``,
+    vertices at :math:`2\pi i/(n-1)`): the trapezoid-weighted mean with weights
+    :math:`(\frac12, 1, \dots, 1, \frac12)/(n-1)`, which, unlike the vertex mean, subdivision preserves.
+
+    Examples
+    --------
+    >>> import curvelib as cl
+    >>> cl.centroid([[0.0, 0.0], [1.0, 0.0], [3.0, 0.0]], closed=False)
+    array([1.25, 0.  ])
+    """
+    c = as_polygon(c, check_edges=False, closed=closed)
+    return kern.centroid(c, closed)
+
+
 def edge_vectors(c, *, closed: bool = True) -> np.ndarray:
     """Edge vectors :math:`c^{i+1} - c^i` of a polygon (Definition 3.1).
 

@@ -35,64 +35,78 @@ from ._validation import (
     as_polygon,
     as_times,
     as_vertex_field,
+    check_closed,
 )
 
 __all__ = ["lift", "lift_velocity", "basic_mapping", "exact_planar_geodesic", "PlanarGeodesic",
            "exact_smooth_geodesic", "SmoothGeodesic"]
 
 
-def _planar(c, name):
-    c = as_polygon(c, name)
+def _planar(c, name, closed=True):
+    c = as_polygon(c, name, closed=closed)
     if c.shape[1] != 2:
         raise ValueError(f"{name} must be planar (shape (n, 2)), got d = {c.shape[1]}")
     return c
 
 
-def _complex_edges(c):
-    e = np.roll(c, -1, axis=0) - c
+def _complex_edges(c, closed=True):
+    e = kern.edges(c, closed)
     return e[:, 0] + 1j * e[:, 1]
 
 
-def _lift(c):
-    return np.sqrt(_complex_edges(c) * (len(c) / np.pi))          # sqrt(2 * edge / dtheta)
+def _lift(c, closed=True):
+    ne = len(c) - (not closed)                                     # edges; dtheta = 2 pi / ne
+    return np.sqrt(_complex_edges(c, closed) * (ne / np.pi))       # sqrt(2 * edge / dtheta)
 
 
-def _lift_velocity(c, h, w):
-    return _complex_edges(h) * (len(c) / (2 * np.pi)) / w          # h_theta / w
+def _lift_velocity(c, h, w, closed=True):
+    ne = len(c) - (not closed)
+    return _complex_edges(h, closed) * (ne / (2 * np.pi)) / w      # h_theta / w
 
 
-def lift(c) -> np.ndarray:
-    r"""The lift :math:`w = \sqrt{2 c_\theta}` of a planar polygon (Lemma 7.1), shape ``(n,)``.
+def lift(c, *, closed: bool = True) -> np.ndarray:
+    r"""The lift :math:`w = \sqrt{2 c_\theta}` of a planar polygon (Lemma 7.1), one value per edge.
 
     ``w[i]`` is the (principal) square root of :math:`2(c^{i+1}-c^i)/\Delta\theta` on edge ``i``,
-    :math:`\Delta\theta = 2\pi/n`; any choice of signs per edge lifts the same curve.
+    :math:`\Delta\theta = 2\pi/n` (closed, ``n`` edges) or :math:`2\pi/(n-1)` (open, ``n - 1``
+    edges); any choice of signs per edge lifts the same curve.
     """
-    return _lift(_planar(c, "c"))
+    closed = check_closed(closed)
+    return _lift(_planar(c, "c", closed), closed)
 
 
-def lift_velocity(c, h) -> np.ndarray:
-    r"""The lifted velocity :math:`\delta w = h_\theta / w` of a tangent vector ``h`` (shape ``(n, 2)``), shape ``(n,)``."""
-    c = _planar(c, "c")
+def lift_velocity(c, h, *, closed: bool = True) -> np.ndarray:
+    r"""The lifted velocity :math:`\delta w = h_\theta / w` of a tangent vector ``h`` (shape ``(n, 2)``), one value per edge."""
+    closed = check_closed(closed)
+    c = _planar(c, "c", closed)
     h = as_vertex_field(h, c.shape, "h")
-    return _lift_velocity(c, h, _lift(c))
+    return _lift_velocity(c, h, _lift(c, closed), closed)
 
 
-def basic_mapping(w) -> np.ndarray:
+def basic_mapping(w, *, closed: bool = True) -> np.ndarray:
     r"""The basic mapping :math:`\Phi(e, f) = \frac12\int_0^\theta (e + i f)^2 d\theta` for piecewise constant ``w``.
 
     Parameters
     ----------
     w : array_like, complex, shape (n,) or (T, n)
-        Values of :math:`e + i f` on the ``n`` edges.  They must satisfy the closing
-        condition :math:`\sum_i w_i^2 = 0` (the constraints of :math:`S`).
+        Values of :math:`e + i f` on the ``n`` edges.  For a closed polygon they must satisfy
+        the closing condition :math:`\sum_i w_i^2 = 0` (the constraints of :math:`S`).
+    closed : bool
+        ``False``: the open polygon with ``n + 1`` vertices at :math:`2\pi i/n` (no constraint;
+        Remark 4.4), centred by its trapezoid-weighted centroid.
 
     Returns
     -------
-    ndarray, shape (n, 2) or (T, n, 2)
-        The mean-zero polygon.
+    ndarray, shape (n, 2) or (T, n, 2); (n + 1, 2) or (T, n + 1, 2) if open
+        The polygon with centroid zero.
     """
     w = np.asarray(w, dtype=complex)
     n = w.shape[-1]
+    if not check_closed(closed):
+        z = np.zeros(w.shape[:-1] + (n + 1,), complex)
+        np.cumsum((np.pi / n) * w**2, axis=-1, out=z[..., 1:])          # edges dtheta * w^2 / 2
+        z -= (z @ kern.section_weights(n + 1, closed=False))[..., None]
+        return z.view(float).reshape(z.shape + (2,))
     z = np.empty(w.shape, complex)
     z[..., 0] = 0.0
     np.cumsum((np.pi / n) * w[..., :-1] ** 2, axis=-1, out=z[..., 1:])   # edges dtheta * w^2 / 2
@@ -150,7 +164,34 @@ class PlanarGeodesic:
         return self.status == "completed"
 
 
-def exact_planar_geodesic(c0, u0, t, *, collapse_tol: float = 1e-8, scale_invariant: bool = True) -> PlanarGeodesic:
+def _sphere_cone_coefficients(x0, dx0, weights, tau, flat=False):
+    r"""Coefficients ``a(tau), b(tau)`` with ``x(tau) = a x0 + b dx0``: geodesics without a closing constraint.
+
+    Open curves (Remark 4.4) lift to all of :math:`L^2(d\theta)^2` minus 0.  With the cone metric
+    :math:`4|\delta x|^2/|x|^2 = 4(d\log r)^2 + 4|dy|^2` of :math:`G` a geodesic has :math:`\log r`
+    linear and :math:`y = x/r` on a great circle of the unit sphere, so
+    :math:`x = e^{\rho\tau}\big(\cos(\omega\tau)x_0 + \frac{\sin\omega\tau}{\omega}(\dot x_0 - \rho x_0)\big)`;
+    the flat metric :math:`2|\delta x|^2` (``flat=True``) has straight lines, ``a = 1, b = tau``.
+    """
+    def ip(a, b):
+        return np.einsum("m,mk,mk->", weights, a, b)
+
+    return _sphere_cone_from_products(ip(x0, x0), ip(x0, dx0), ip(dx0, dx0), tau, flat)
+
+
+def _sphere_cone_from_products(xx, xd, dd, tau, flat=False):
+    """:func:`_sphere_cone_coefficients` from the products |x0|^2, <x0, dx0>, |dx0|^2."""
+    if flat:
+        return np.ones_like(tau), tau
+    rho = xd / xx                                   # d/dt log r
+    omega = np.sqrt(max(dd / xx - rho**2, 0.0))     # speed of y on the sphere
+    sinc = np.sin(omega * tau) / omega if omega > 0 else tau
+    growth = np.exp(rho * tau)
+    return growth * (np.cos(omega * tau) - rho * sinc), growth * sinc
+
+
+def exact_planar_geodesic(c0, u0, t, *, closed: bool = True, collapse_tol: float = 1e-8,
+                          scale_invariant: bool = True) -> PlanarGeodesic:
     r"""The geodesic of :math:`G` from a planar polygon in closed form (Section 7, module docstring).
 
     Parameters
@@ -159,6 +200,11 @@ def exact_planar_geodesic(c0, u0, t, *, collapse_tol: float = 1e-8, scale_invari
         Initial polygon and velocity (means removed, as in :func:`curvelib.shoot`).
     t : array_like, shape (T,)
         Increasing times, ``t[0]`` the initial time.
+    closed : bool
+        ``False``: an open polygon (Remark 4.4).  Without the closing constraint the lift fills
+        :math:`L^2(d\theta)^2`: a cone over a sphere for :math:`G` (a great circle times a
+        linear :math:`\log r`) and a flat space without the :math:`1/\ell_c` factor (straight
+        lines); either way :math:`w(t) = a(t)w_0 + b(t)\delta w_0` with scalar ``a, b``.
     collapse_tol : float
         The curve leaves the immersions where :math:`w` vanishes on an edge: the result
         stops at the first time at which the shortest edge is below ``collapse_tol``
@@ -188,29 +234,35 @@ def exact_planar_geodesic(c0, u0, t, *, collapse_tol: float = 1e-8, scale_invari
     >>> exact.status, bool(np.allclose(exact.c, cl.shoot(c0, u0, t).c, atol=1e-8))
     ('completed', True)
     """
-    c0 = _planar(c0, "c0")
+    closed = check_closed(closed)
+    c0 = _planar(c0, "c0", closed)
     u0 = as_vertex_field(u0, c0.shape, "u0")
     t = as_times(t)
-    n = len(c0)
-    c0, u0 = c0 - c0.mean(axis=0), u0 - u0.mean(axis=0)
-    w0 = _lift(c0)
-    dw0 = _lift_velocity(c0, u0, w0)
-    x0, dx0 = w0.view(float).reshape(n, 2), dw0.view(float).reshape(n, 2)    # (e, f) = (Re w, Im w)
-    weights = np.full(n, 2 * np.pi / n)
+    c0, u0 = c0 - kern.centroid(c0, closed), u0 - kern.centroid(u0, closed)
+    w0 = _lift(c0, closed)
+    dw0 = _lift_velocity(c0, u0, w0, closed)
+    ne = len(w0)
+    x0, dx0 = w0.view(float).reshape(ne, 2), dw0.view(float).reshape(ne, 2)    # (e, f) = (Re w, Im w)
+    weights = np.full(ne, 2 * np.pi / ne)
 
     def w_at(times):
-        x = _cone_geodesic(x0, dx0, weights, np.asarray(times, float) - t[0], flat=not scale_invariant)
+        tau = np.asarray(times, float) - t[0]
+        if not closed:
+            a, b = _sphere_cone_coefficients(x0, dx0, weights, tau, flat=not scale_invariant)
+            return a[:, None] * w0 + b[:, None] * dw0
+        x = _cone_geodesic(x0, dx0, weights, tau, flat=not scale_invariant)
         return np.ascontiguousarray(x).view(complex)[..., 0]      # (e, f) pairs as e + i f
 
     w = w_at(t)
     t_collapse = _first_collapse(w_at, t, w, collapse_tol)
     if t_collapse is not None:
         k = int(np.searchsorted(t, t_collapse, side="right"))
-        return PlanarGeodesic(t=t[:k], c=basic_mapping(w[:k]), w=w[:k], status="edge_collapse",
+        return PlanarGeodesic(t=t[:k], c=basic_mapping(w[:k], closed=closed), w=w[:k], status="edge_collapse",
                               message=f"w vanishes on an edge at t = {t_collapse:.6g} (shortest edge < "
                                       f"{collapse_tol:g} x length): the curve leaves the immersions",
                               t_stop=float(t_collapse))
-    return PlanarGeodesic(t=t, c=basic_mapping(w), w=w, status="completed", message="all requested times reached",
+    return PlanarGeodesic(t=t, c=basic_mapping(w, closed=closed), w=w, status="completed",
+                          message="all requested times reached",
                           t_stop=float(t[-1]))
 
 
@@ -275,8 +327,8 @@ class SmoothGeodesic:
     min_speed: np.ndarray = field(repr=False, default=None)
 
 
-def exact_smooth_geodesic(curve, velocity, t, m: int = 2**14) -> SmoothGeodesic:
-    r"""The exact geodesic of :math:`G` from a smooth closed planar curve (Section 7).
+def exact_smooth_geodesic(curve, velocity, t, m: int = 2**14, *, closed: bool = True) -> SmoothGeodesic:
+    r"""The exact geodesic of :math:`G` from a smooth planar curve (Section 7; open curves: Remark 4.4).
 
     Samples ``curve`` and ``velocity`` on ``m`` grid points, differentiates them
     spectrally, lifts :math:`w = \sqrt{2c_\theta}` with a continuous branch (the products
@@ -284,13 +336,25 @@ def exact_smooth_geodesic(curve, velocity, t, m: int = 2**14) -> SmoothGeodesic:
     closed form of the module docstring with the (spectrally accurate) trapezoidal rule,
     and integrates :math:`c_\theta = w^2/2` spectrally.
 
+    Open curves (``closed=False``): on :math:`[0, 2\pi]` the lift is unconstrained and the
+    geodesic is :math:`w(t) = a(t)w_0 + b(t)\delta w_0` (see :func:`exact_planar_geodesic`), so
+
+    .. math:: c(t) = a^2 c_0 + ab\,h + \tfrac12 b^2\int_0^\theta \frac{h_\theta^2}{2c_{0,\theta}}\,d\theta
+              \quad(\text{complex products}),
+
+    free of the sign of the square root.  The derivatives come from Chebyshev interpolants of
+    ``curve`` and ``velocity`` (degree 256, spectrally accurate for analytic data), the integrals
+    from 8-point Gauss-Legendre quadrature on each of the ``m`` grid cells.
+
     Parameters
     ----------
     curve, velocity : callable
-        :math:`2\pi`-periodic smooth maps from angles ``(k,)`` to points ``(k, 2)``.
+        Smooth maps from angles ``(k,)`` to points ``(k, 2)``, :math:`2\pi`-periodic if closed.
     t : array_like, shape (T,)
     m : int
-        Grid size (a power of two is fastest).
+        Grid size (a power of two is fastest); open curves are sampled at the ``m + 1`` points
+        :math:`2\pi j/m`, ``j = 0, ..., m``.
+    closed : bool
 
     Returns
     -------
@@ -299,6 +363,8 @@ def exact_smooth_geodesic(curve, velocity, t, m: int = 2**14) -> SmoothGeodesic:
     if not (callable(curve) and callable(velocity)):
         raise TypeError("curve and velocity must be callables of theta")
     t = as_times(t)
+    if not check_closed(closed):
+        return _open_smooth_geodesic(curve, velocity, t, m)
     theta = 2 * np.pi * np.arange(m) / m
     c = np.asarray(curve(theta), dtype=float)
     h = np.asarray(velocity(theta), dtype=float)
@@ -318,3 +384,44 @@ def exact_smooth_geodesic(curve, velocity, t, m: int = 2**14) -> SmoothGeodesic:
     c_theta = np.stack([half_w2.real, half_w2.imag], -1)
     curve_t = kern.spectral_antiderivative(c_theta)
     return SmoothGeodesic(theta=theta, t=t, c=curve_t, c_theta=c_theta, min_speed=np.abs(half_w2).min(axis=1))
+
+
+def _open_smooth_geodesic(curve, velocity, t, m, degree=256, order=8):
+    """The open case of :func:`exact_smooth_geodesic`."""
+    def sample(f, theta):
+        values = np.asarray(f(theta), dtype=float)
+        if values.shape != (len(theta), 2):
+            raise ValueError(f"curve and velocity must return shape (k, 2) for k angles, got {values.shape}")
+        return values[:, 0] + 1j * values[:, 1]
+
+    def derivative(f):
+        fits = [np.polynomial.Chebyshev.interpolate(lambda th, k=k: np.asarray(f(th), float)[:, k], degree,
+                                                    domain=[0, 2 * np.pi]).deriv() for k in (0, 1)]
+        return lambda theta: fits[0](theta) + 1j * fits[1](theta)
+
+    c_theta, h_theta = derivative(curve), derivative(velocity)
+    grid_ = 2 * np.pi * np.arange(m + 1) / m
+    nodes, weights = np.polynomial.legendre.leggauss(order)
+    half = np.pi / m
+    theta_q = (grid_[:-1, None] + half * (nodes + 1)).ravel()       # Gauss-Legendre nodes, cell by cell
+    weight_q = np.tile(half * weights, m)
+    z, hz = c_theta(theta_q), h_theta(theta_q)
+    if np.abs(z).min() <= 1e-12 * np.abs(z).max():
+        raise ValueError("curve is not an immersion: c_theta vanishes on the grid")
+    q = hz**2 / (2 * z)                                             # (delta w)^2 = h_theta^2 / w^2
+    # |x0|^2, <x0, dx0>, |dx0|^2 of the lift x = (Re w, Im w), w^2 = 2 c_theta, dw = h_theta / w
+    xx = weight_q @ (2 * np.abs(z))
+    xd = weight_q @ (np.real(z * np.conj(hz)) / np.abs(z))
+    dd = weight_q @ (np.abs(hz) ** 2 / (2 * np.abs(z)))
+    a, b = _sphere_cone_from_products(xx, xd, dd, t - t[0])
+    F = np.concatenate([[0.0], np.cumsum((weight_q * q).reshape(m, order).sum(axis=1))])
+    # the dtheta-means of c0, h and F (F's by parts: int_0^{2 pi} F = int (2 pi - theta) q)
+    means = [weight_q @ sample(curve, theta_q), weight_q @ sample(velocity, theta_q),
+             weight_q @ ((2 * np.pi - theta_q) * q)]
+    parts = [sample(curve, grid_), sample(velocity, grid_), F]
+    coef = np.stack([a * a, a * b, 0.5 * b * b], axis=1)             # (T, 3)
+    curve_t = coef @ (np.stack(parts) - (np.array(means) / (2 * np.pi))[:, None])
+    z_grid, hz_grid = c_theta(grid_), h_theta(grid_)
+    ct = coef @ np.stack([z_grid, hz_grid, hz_grid**2 / (2 * z_grid)])
+    as_pairs = lambda x: np.stack([x.real, x.imag], axis=-1)  # noqa: E731
+    return SmoothGeodesic(theta=grid_, t=t, c=as_pairs(curve_t), c_theta=as_pairs(ct), min_speed=np.abs(ct).min(axis=1))

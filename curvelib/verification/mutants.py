@@ -92,7 +92,7 @@ MUTANTS = [
            "hamiltonian.py", "dH_dell = 0.5 * (s2 +", "dH_dell = 1.0 * (s2 +"),
     # Section 7: the basic mapping
     Mutant("lift-velocity-factor-2", "the lifted velocity h_theta / w off by a factor 2", "planar.py",
-           "(len(c) / (2 * np.pi)) / w", "(len(c) / np.pi) / w"),
+           "(ne / (2 * np.pi)) / w", "(ne / np.pi) / w"),
     Mutant("radial-rate-x2", "d/dt log r of the cone geodesic twice too fast", "planar.py",
            "rho = ip(x0, dx0) / r0**2", "rho = 2 * ip(x0, dx0) / r0**2"),
     Mutant("basic-mapping-factor", "Phi integrates w^2 instead of w^2 / 2", "planar.py",
