@@ -57,14 +57,26 @@ rows:
     mutants: [acceleration-x1.05]
   - paper: [Remark 4.3]
     statement: polygons are totally geodesic in the space of curves modulo rotations
-    check: null
-    pending: needs the horizontal projection (the open-curves-and-rotations issue)
-    tests: []
+    check: rotations
+    tests: [tests/test_rotations.py::test_horizontal_projection_against_dense,
+            tests/test_rotations.py::test_horizontal_geodesics_commute_with_subdivision]
+    chapter: open_curves
+    mutants: [horizontal-euclidean]
   - paper: [Remark 4.4]
     statement: open polygons are totally geodesic in the space of open curves
-    check: null
-    pending: needs open polygons (the open-curves-and-rotations issue)
-    tests: []
+    check: open_totally_geodesic
+    tests: [tests/test_open_curves.py::test_open_total_geodesy_under_subdivision,
+            tests/test_open_curves.py::test_open_closed_form_matches_shoot]
+    chapter: open_curves
+    mutants: [open-pi0-kept, open-centroid-vertex-mean, open-cone-omega, open-hamiltonian-closing-term]
+  - paper: [Remark 4.4 (coordinate expressions)]
+    statement: 'the open forms of Lemma 3.4, Theorem 3.5, Lemma 5.4 and Theorem 4.8 ($\pi_0$ the identity)'
+    check: open_coordinates
+    tests: [tests/test_open_curves.py::test_open_metric_against_dense,
+            tests/test_open_curves.py::test_open_extended_cometric_against_definition,
+            tests/test_open_curves.py::test_open_acceleration_is_euler_lagrange]
+    chapter: open_curves
+    mutants: [open-pi0-kept, open-velocity-closing, open-hamiltonian-closing-term]
   - paper: [Lemma 4.6, Corollary 4.7]
     statement: momenta of polygon geodesics are sums of point masses at the vertices
     check: soliton

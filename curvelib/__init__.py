@@ -81,7 +81,9 @@ __all__ = [
     "GeodesicResult", "geodesic_acceleration", "shoot", "HamiltonianResult", "hamiltonian",
     "hamiltonian_gradient", "shoot_hamiltonian", "energy", "linear_momentum", "angular_momentum",
     "scaling_momentum", "grid", "point_masses", "pair_momentum", "self_intersection", "self_intersection_8",
-    "subdivide", "horizontal_projection", "vertical_space", "vertical_norm", "rotation_generators", "winding_number", "turning_number", "self_intersections", "min_nonadjacent_distance", "close_far_pair",
+    "subdivide", "winding_number", "turning_number", "self_intersections", "min_nonadjacent_distance", "close_far_pair",
+    # Remark 4.3: curves modulo rotations
+    "horizontal_projection", "vertical_space", "vertical_norm", "rotation_generators",
     # Sections 6-7: landmarks and the basic mapping
     "LDDMMResult", "gaussian_kernel", "lddmm_hamiltonian", "lddmm_gradient", "lddmm_shoot",
     "momentum_from_velocity", "min_pairwise_distance", "exact_planar_geodesic",

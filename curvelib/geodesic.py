@@ -64,8 +64,7 @@ class AccelerationKernel:
         self.weights = kern.section_weights(n, closed)
 
     def __call__(self, c: np.ndarray, u: np.ndarray):
-        d = c.shape[0]
-        n, ne = self.n, self.ne
+        d, n = c.shape[0], self.n
         e, du, ell, ed, dd, m, tmp, inv, acc, tv = (self.e, self.du, self.ell, self.ed, self.dd, self.m, self.tmp,
                                                      self.inv, self.acc, self.tv)
         kern.edge_diff_cm(c, e)

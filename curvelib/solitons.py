@@ -13,18 +13,21 @@ from __future__ import annotations
 import numpy as np
 
 from . import _kernels as kern
-from ._validation import as_polygon, as_vertex_field
+from ._validation import as_polygon, as_vertex_field, check_closed
 from .metric import momentum
 
 __all__ = ["grid", "point_masses", "pair_momentum", "random_trig_field"]
 
 
-def grid(n: int) -> np.ndarray:
-    r"""The uniform grid :math:`\theta^i = 2\pi i/n`, ``i = 0, ..., n - 1`` (Definition 3.1)."""
-    return 2 * np.pi * np.arange(n) / n
+def grid(n: int, *, closed: bool = True) -> np.ndarray:
+    r"""The uniform grid :math:`\theta^i = 2\pi i/n`, ``i = 0, ..., n - 1`` (Definition 3.1).
+
+    ``closed=False``: the ``n`` vertices :math:`2\pi i/(n-1)` of an open polygon on :math:`[0, 2\pi]` (Remark 4.4).
+    """
+    return 2 * np.pi * np.arange(n) / (n if check_closed(closed) else n - 1)
 
 
-def point_masses(c, h):
+def point_masses(c, h, *, closed: bool = True):
     r"""Positions and weights of the point masses of the momentum (Corollary 4.7).
 
     Returns
@@ -34,11 +37,11 @@ def point_masses(c, h):
     alpha : ndarray, shape (n, d)
         The weights :math:`\alpha^i` = ``momentum(c, h)``.
     """
-    c = as_polygon(c)
-    return grid(len(c)), momentum(c, h)
+    c = as_polygon(c, closed=closed)
+    return grid(len(c), closed=closed), momentum(c, h, closed=closed)
 
 
-def pair_momentum(c, h, k_theta, order: int = 10) -> float:
+def pair_momentum(c, h, k_theta, order: int = 10, *, closed: bool = True) -> float:
     r"""The momentum of ``h`` applied to a smooth test field: :math:`G_c(h, k)` by quadrature.
 
     .. math::
@@ -66,20 +69,25 @@ def pair_momentum(c, h, k_theta, order: int = 10) -> float:
         formula predicts ``pair_momentum(c, h, k_theta) == (alpha * k(grid(n))).sum()``.
     order : int
         Gauss-Legendre points per edge.
+    closed : bool
+        ``False``: an open polygon (Remark 4.4); the test field need not be periodic, and the
+        point masses include the two endpoints.
 
     Returns
     -------
     float
     """
-    c = as_polygon(c)
+    closed = check_closed(closed)
+    c = as_polygon(c, closed=closed)
     h_theta = h if callable(h) else None
     if h_theta is None:
         h = as_vertex_field(h, c.shape, "h")
     if not callable(k_theta):
         raise TypeError(f"k_theta must be a callable of theta, got {type(k_theta).__name__}")
-    n, d = c.shape
+    d = c.shape[1]
+    n = len(c) - (not closed)                # edges
     nodes, weights = np.polynomial.legendre.leggauss(order)
-    th = 2 * np.pi * np.arange(n + 1) / n  # grid points including theta^n = 2 pi
+    th = 2 * np.pi * np.arange(n + 1) / n    # grid points including 2 pi
     half = 0.5 * (th[1:] - th[:-1])
     mid = 0.5 * (th[1:] + th[:-1])
     theta = (mid[:, None] + half[:, None] * nodes).ravel()
@@ -87,10 +95,10 @@ def pair_momentum(c, h, k_theta, order: int = 10) -> float:
     if values.shape != (theta.size, d):
         raise ValueError(f"k_theta must return shape (m, {d}) for m angles, got {values.shape}")
     values = values.reshape(n, order, d)
-    ell = kern.lengths(kern.edges(c))
+    ell = kern.lengths(kern.edges(c, closed))
     dtheta = 2 * np.pi / n
     if h_theta is None:   # h_theta is constant on each edge: integrate k_theta alone
-        integrand = np.einsum("id,iqd->iq", kern.edges(h) / dtheta, values)
+        integrand = np.einsum("id,iqd->iq", kern.edges(h, closed) / dtheta, values)
     else:
         hv = np.asarray(h_theta(theta), dtype=float)
         if hv.shape != (theta.size, d):

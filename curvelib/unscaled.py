@@ -61,7 +61,7 @@ def unscaled_shoot(c0, u0, t, *, rtol=1e-10, atol=1e-12, closed: bool = True):
     Returns ``(t, c)`` with ``c`` of shape ``(T, n, d)``, centroid zero; raises ``RuntimeError`` if
     the solver stops (e.g. an edge collapses).
     """
-    from .geodesic import shoot      # geodesic imports this module's acceleration
+    from .geodesic import shoot  # geodesic imports this module's acceleration
 
     geo = shoot(c0, u0, t, rtol=rtol, atol=atol, closed=closed, scale_invariant=False)
     if not geo.success:

@@ -18,10 +18,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .. import convergence, examples, planar, solitons, unscaled
+from .. import convergence, examples, planar, rotations, solitons, unscaled
 from ..conservation import angular_momentum, scaling_momentum
 from ..geodesic import geodesic_acceleration, shoot
-from ..hamiltonian import shoot_hamiltonian
+from ..hamiltonian import hamiltonian, shoot_hamiltonian
 from ..lddmm import (
     gaussian_kernel,
     lddmm_shoot,
@@ -43,14 +43,19 @@ from ..operators import (
 from ..smooth import smooth_geodesic_acceleration
 from ..topology import close_far_pair, self_intersections, winding_number
 from .dense import (
+    bordered_extended_cometric,
     dense_cometric_weights,
     dense_d_s,
+    dense_horizontal_projection,
     dense_momentum_matrix,
+    euler_lagrange_acceleration,
     extended_cometric_steps,
     hamiltonian_hessian,
     lstsq_inverse,
     penrose_residuals,
+    random_open_polygon,
     random_polygon,
+    trapezoid_weights,
 )
 
 __all__ = ["Check", "CHECKS"]
@@ -527,6 +532,107 @@ def check_fig_lddmm1():
                  "reproduced figure" if ok else "fails")
 
 
+
+def _open_deviation(deviations, seed, shapes=((2, 2), (6, 2), (9, 2), (7, 3))) -> float:
+    """:func:`_largest_deviation` over seeded random *open* polygons (Remark 4.4)."""
+    rng = np.random.default_rng(seed)
+    return float(max(max(deviations(rng, random_open_polygon(rng, n, d))) for n, d in shapes))
+
+
+def check_open_coordinates():
+    """Remark 4.4: the open forms of Theorem 3.5, Lemma 5.4 and Theorem 4.8 against dense references.
+
+    Metric and momentum against the dense matrix of the definition over the n - 1 edges, the
+    cometric against its pseudo-inverse, the extended cometric and the O(n) velocity against the
+    bordered system of Definition 5.1 with the open section, the Hamiltonian against the same,
+    and the acceleration against the Euler-Lagrange equation by finite differences.
+    """
+    def deviations(rng, c):
+        h, k = rng.normal(size=(2,) + c.shape)
+        a, b = h - h.mean(axis=0), k - k.mean(axis=0)
+        M = dense_momentum_matrix(c, closed=False)
+        K = bordered_extended_cometric(c, closed=False)
+        u = 0.5 * (h - trapezoid_weights(len(c)) @ h)
+        return (_rel(metric(c, h, k, closed=False), np.einsum("ij,ik,jk->", M, h, k)),
+                _rel(momentum(c, h, closed=False), M @ h),
+                _rel(cometric(c, a, b, closed=False), np.einsum("ij,ik,jk->", np.linalg.pinv(M), a, b)),
+                _rel(extended_cometric(c, closed=False), K), _rel(velocity(c, h, closed=False), K @ h),
+                _rel(hamiltonian(c, h, closed=False), 0.5 * np.einsum("ij,ik,jk->", K, h, h)),
+                _rel(geodesic_acceleration(c, u, closed=False), euler_lagrange_acceleration(c, u, closed=False)))
+
+    dev = _open_deviation(deviations, 21)
+    return Check(dev, "open metric, momentum, cometric, extended cometric, velocity, Hamiltonian and Theorem 4.8 "
+                      "vs dense references and the Euler-Lagrange equation", _verdict(dev, 1e-6))
+
+
+def open_geodesic_deviations(samples=5, seed=22):
+    """Largest vertex distances for open polygons (Remark 4.4).
+
+    Subdivided vs coarse geodesic, closed form vs shoot (G and without 1/length), Hamilton vs shoot.
+    """
+    t = np.linspace(0, 0.8, samples)
+    rng = np.random.default_rng(seed)
+    out = {"subdivision": 0.0, "closed form": 0.0, "closed form without 1/length": 0.0, "Hamilton": 0.0}
+    for n, d in ((4, 2), (7, 2), (6, 3)):
+        c = random_open_polygon(rng, n, d)
+        u = 0.5 * rng.normal(size=c.shape)
+        coarse = shoot(c, u, t, closed=False)
+        fine = shoot(examples.subdivide(c, 3, closed=False), examples.subdivide(u, 3, closed=False), t, closed=False)
+        out["subdivision"] = max(out["subdivision"], np.abs(fine.c - examples.subdivide(coarse.c, 3, closed=False)).max())
+        ham = shoot_hamiltonian(c, momentum(c, u, closed=False), t, closed=False)
+        out["Hamilton"] = max(out["Hamilton"], np.abs(ham.c - coarse.c).max())
+        if d == 2:
+            exact = planar.exact_planar_geodesic(c, u, t, closed=False)
+            out["closed form"] = max(out["closed form"], np.abs(exact.c - coarse.c).max())
+            flat = planar.exact_planar_geodesic(c, u, t, closed=False, scale_invariant=False)
+            shot = shoot(c, u, t, closed=False, scale_invariant=False)
+            out["closed form without 1/length"] = max(out["closed form without 1/length"], np.abs(flat.c - shot.c).max())
+    return {k: float(v) for k, v in out.items()}
+
+
+def check_open_totally_geodesic():
+    """Remark 4.4: open polygons are totally geodesic; the closed form over the sphere and the flat lift agree."""
+    devs = open_geodesic_deviations()
+    dev = max(devs.values())
+    return Check(dev, "open polygons: geodesic of subdivided data vs subdivided geodesic, vs the closed form of the "
+                      "basic mapping (cone over a sphere; flat without 1/length), vs Hamilton's equations",
+                 _verdict(dev, 1e-8), details=devs)
+
+
+def rotation_deviations(seed=23):
+    """Remark 4.3: horizontal projection vs dense, commuting with subdivision, horizontal geodesics of subdivided data."""
+    t = np.linspace(0, 1.0, 5)
+    rng = np.random.default_rng(seed)
+    out = {"projection vs dense": 0.0, "projection and subdivision": 0.0, "horizontal geodesic and subdivision": 0.0,
+           "angular momentum along it": 0.0}
+    for closed in (True, False):
+        for n, d in ((5, 2), (6, 3)):
+            c = random_polygon(rng, n, d) if closed else random_open_polygon(rng, n, d)
+            u = rng.normal(size=c.shape)
+            uh = rotations.horizontal_projection(c, u, closed=closed)
+
+            def sub(x):
+                return examples.subdivide(x, 3, closed=closed)
+
+            coarse = shoot(c, uh, t, closed=closed)
+            fine = shoot(sub(c), sub(uh), t, closed=closed)
+            J = angular_momentum(coarse.c, coarse.u, closed=closed)
+            for key, value in (("projection vs dense", _rel(uh, dense_horizontal_projection(c, u, closed))),
+                               ("projection and subdivision",
+                                _rel(rotations.horizontal_projection(sub(c), sub(u), closed=closed), sub(uh))),
+                               ("horizontal geodesic and subdivision", np.abs(fine.c - sub(coarse.c)).max()),
+                               ("angular momentum along it", np.abs(J).max() / np.sqrt(coarse.energy[0]))):
+                out[key] = max(out[key], float(value))
+    return out
+
+
+def check_rotations():
+    """Remark 4.3: polygons are totally geodesic modulo rotations."""
+    devs = rotation_deviations()
+    dev = max(devs.values())
+    return Check(dev, "horizontal projection vs dense linear algebra and vs subdivision; horizontal geodesic of "
+                      "subdivided data vs the subdivided one; its angular momentum (closed and open, d = 2, 3)",
+                 _verdict(dev, 1e-8), details=devs)
 
 
 #: The checks by name, as the ledger's data (``book/ledger.yml``) refers to them.

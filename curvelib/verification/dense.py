@@ -14,8 +14,10 @@ from ..hamiltonian import hamiltonian
 from ..metric import extended_cometric
 from ..operators import edge_lengths, tail_sums
 
-__all__ = ["random_polygon", "difference_matrix", "dense_d_s", "dense_momentum_matrix", "dense_cometric_weights",
-           "lstsq_inverse", "mass_matrix", "hamiltonian_hessian", "penrose_residuals", "extended_cometric_steps"]
+__all__ = ["random_polygon", "random_open_polygon", "difference_matrix", "dense_d_s", "dense_momentum_matrix",
+           "dense_cometric_weights", "lstsq_inverse", "mass_matrix", "hamiltonian_hessian", "penrose_residuals",
+           "extended_cometric_steps", "trapezoid_weights", "bordered_extended_cometric", "euler_lagrange_acceleration",
+           "dense_horizontal_projection"]
 
 
 def random_polygon(rng, n, d, mean_zero=True):
@@ -27,13 +29,31 @@ def random_polygon(rng, n, d, mean_zero=True):
     return c - c.mean(axis=0) if mean_zero else c
 
 
-def difference_matrix(n):
-    """``(D h)^i = h^{i+1} - h^i`` (cyclic), shape ``(n, n)``."""
-    return np.roll(np.eye(n), 1, axis=1) - np.eye(n)
+def random_open_polygon(rng, n, d):
+    """A random open polygon ``(n, d)``: three quarters of a circle plus noise 0.2, integral over [0, 2 pi] zero."""
+    theta = np.linspace(0, 1.5 * np.pi, n)
+    c = np.zeros((n, d))
+    c[:, 0], c[:, 1] = np.cos(theta), np.sin(theta)
+    c = c + 0.2 * rng.normal(size=(n, d))
+    return c - trapezoid_weights(n) @ c
 
 
-def _lengths(c):
-    return np.linalg.norm(np.roll(c, -1, axis=0) - c, axis=1)
+def trapezoid_weights(n):
+    r""":math:`\frac1{2\pi}\int_0^{2\pi} h\,d\theta = w^T h` for the hat functions at :math:`2\pi i/(n-1)`: the trapezoid rule."""
+    w = np.ones(n)
+    w[[0, -1]] = 0.5
+    return w / w.sum()
+
+
+def difference_matrix(n, closed=True):
+    """``(D h)^i = h^{i+1} - h^i``: cyclic ``(n, n)``, or open ``(n - 1, n)``."""
+    D = np.roll(np.eye(n), 1, axis=1) - np.eye(n)
+    return D if closed else D[:-1]
+
+
+def _lengths(c, closed=True):
+    return np.abs(difference_matrix(len(c), closed) @ c) if c.ndim == 1 else \
+        np.linalg.norm(difference_matrix(len(c), closed) @ c, axis=1)
 
 
 def dense_d_s(c):
@@ -41,11 +61,69 @@ def dense_d_s(c):
     return np.diag(1 / _lengths(c)) @ difference_matrix(len(c))
 
 
-def dense_momentum_matrix(c):
-    """Scalar ``(n, n)`` matrix ``M`` with :math:`G_c(h, k) = \\sum_{coords} h^T M k` (Definition 2.4)."""
-    ell = _lengths(c)
-    D = difference_matrix(len(c))
+def dense_momentum_matrix(c, closed=True):
+    """Scalar ``(n, n)`` matrix ``M`` with :math:`G_c(h, k) = \\sum_{coords} h^T M k` (Definition 2.4).
+
+    ``closed=False``: the open polygon's integral over its ``n - 1`` edges (Remark 4.4).
+    """
+    ell = _lengths(c, closed)
+    D = difference_matrix(len(c), closed)
     return D.T @ np.diag(1 / ell) @ D / ell.sum()
+
+
+def bordered_extended_cometric(c, closed=True):
+    r"""The extended cometric of Definition 5.1 from its definition, by a bordered linear system.
+
+    :math:`\check K\alpha` is the velocity ``h`` in the section :math:`w^T h = 0` whose momentum is
+    :math:`\iota_1^*\alpha`, i.e. :math:`Mh = \alpha - \mu w` with :math:`\mu` such that the
+    right side annihilates constants: the system :math:`\begin{bmatrix}M & w\\ w^T & 0\end{bmatrix}`
+    (``w`` the vertex mean if closed, the trapezoid rule if open), inverted densely.  Shares no
+    code with the cumulative sums of :func:`curvelib.velocity` or the formulas of Lemma 5.4.
+    """
+    n = len(c)
+    M = dense_momentum_matrix(c, closed)
+    w = np.full(n, 1.0 / n) if closed else trapezoid_weights(n)
+    B = np.block([[M, w[:, None]], [w[None, :], np.zeros((1, 1))]])
+    return np.linalg.inv(B)[:n, :n]
+
+
+def euler_lagrange_acceleration(c, u, closed=True, eps=1e-6):
+    """Acceleration from the discrete energy E = G_c(u, u)/2 by central finite differences.
+
+    d/dt (M u) = dE/dc  =>  M c_tt = dE/dc - (D_c M [u]) u, solved with the Moore-Penrose
+    pseudo-inverse of the dense momentum matrix and moved to the section (w^T c_tt = 0) by a constant.
+    """
+    from ..metric import metric, momentum
+
+    grad = np.zeros_like(c)
+    for idx in np.ndindex(*c.shape):
+        step = np.zeros_like(c)
+        step[idx] = eps
+        grad[idx] = (metric(c + step, u, u, closed=closed) - metric(c - step, u, u, closed=closed)) / (4 * eps)
+    dM_u = (momentum(c + eps * u, u, closed=closed) - momentum(c - eps * u, u, closed=closed)) / (2 * eps)
+    acc = np.linalg.pinv(dense_momentum_matrix(c, closed)) @ (grad - dM_u)
+    w = np.full(len(c), 1.0 / len(c)) if closed else trapezoid_weights(len(c))
+    return acc - w @ acc
+
+
+def dense_horizontal_projection(c, u, closed=True):
+    r"""The :math:`G`-orthogonal projection onto the complement of the rotations, by dense linear algebra.
+
+    The vertical vectors :math:`A_k c` (all skew ``A_k``, built here by hand) as columns of a
+    matrix ``V`` of the flattened ``(n d)`` velocities, ``G`` the Kronecker-expanded momentum
+    matrix: :math:`u - V(V^TGV)^+V^TGu`.
+    """
+    n, d = c.shape
+    G = np.kron(dense_momentum_matrix(c, closed), np.eye(d))          # vertex-major flattening
+    cols = []
+    for j in range(d):
+        for k in range(j + 1, d):
+            A = np.zeros((d, d))
+            A[j, k], A[k, j] = 1.0, -1.0
+            cols.append((c @ A).ravel())
+    V = np.array(cols).T
+    x = u.ravel()
+    return (x - V @ np.linalg.pinv(V.T @ G @ V) @ (V.T @ G @ x)).reshape(n, d)
 
 
 def dense_cometric_weights(c):
