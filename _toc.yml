@@ -11,6 +11,7 @@ parts:
     chapters:
       - file: book/self_intersection
       - file: book/convergence
+      - file: book/open_curves
   - caption: Hamiltonian perspective (Section 5)
     numbered: true
     chapters:

@@ -18,8 +18,8 @@ import numpy as np
 from matplotlib import animation
 from matplotlib.figure import Figure
 
-__all__ = ["jshtml", "axis_limits", "plot_polygon", "update_polygon", "plot_snapshots", "plot_momenta", "animate", "path_arrays",
-           "plot_convergence"]
+__all__ = ["jshtml", "axis_limits", "plot_polygon", "update_polygon", "plot_snapshots", "compare_snapshots", "plot_momenta",
+           "animate", "path_arrays", "plot_convergence"]
 
 
 def path_arrays(path):
@@ -41,16 +41,22 @@ def _new_axes(ax):
     return ax
 
 
-def _closed(c):
-    return np.vstack([c, c[:1]])
+def _closed(c, closed=True):
+    return np.vstack([c, c[:1]]) if closed else c
+
+
+def _is_closed(path, closed=None):
+    """``closed`` if given, else the path's own ``closed`` attribute (results of :func:`curvelib.shoot`), else True."""
+    return bool(getattr(path, "closed", True) if closed is None else closed)
 
 
 def plot_polygon(c, ax=None, *, color="C0", vertices=True, orientation=True, label=None, lw=1.6, ms=4.5,
-                 first_vertex=True):
-    """Draw a closed planar polygon (the first two coordinates of ``c``, shape ``(n, d)``).
+                 first_vertex=True, closed=True):
+    """Draw a planar polygon (the first two coordinates of ``c``, shape ``(n, d)``).
 
     Vertices are dots (vertex 0 a larger ring if ``first_vertex``), and an arrow at the
-    midpoint of each edge shows the orientation.
+    midpoint of each edge shows the orientation.  ``closed=False`` draws an open polygon
+    (Remark 4.4): no edge from the last vertex back to the first.
 
     Returns
     -------
@@ -59,28 +65,30 @@ def plot_polygon(c, ax=None, *, color="C0", vertices=True, orientation=True, lab
     """
     ax = _new_axes(ax)
     c = np.asarray(c, dtype=float)[:, :2]
-    art = {"ax": ax}
-    (art["line"],) = ax.plot(*_closed(c).T, "-", color=color, lw=lw, label=label, zorder=2)
+    art = {"ax": ax, "closed": closed}
+    (art["line"],) = ax.plot(*_closed(c, closed).T, "-", color=color, lw=lw, label=label, zorder=2)
     if vertices:
         (art["vertices"],) = ax.plot(*c.T, "o", color=color, ms=ms, zorder=3)
     if first_vertex:
         (art["first"],) = ax.plot(*c[0], "o", mfc="none", mec="k", ms=2.2 * ms, zorder=4)
     if orientation:
-        art["arrows"] = _add_arrows(ax, c, color)
+        art["arrows"] = _add_arrows(ax, c, color, closed)
     ax.set_aspect("equal")
     return art
 
 
-def _add_arrows(ax, c, color):
-    mid, e = _arrow_data(c)
+def _add_arrows(ax, c, color, closed=True):
+    mid, e = _arrow_data(c, closed)
     # arrowheads a few line widths wide, so that they read as arrows and not as specks at page width
     return ax.quiver(mid[:, 0], mid[:, 1], e[:, 0], e[:, 1], color=color, angles="xy", scale_units="xy",
                      scale=1, width=0.012, headwidth=3.5, headlength=3.5, headaxislength=3, pivot="mid", zorder=3)
 
 
-def _arrow_data(c):
+def _arrow_data(c, closed=True):
     e = np.roll(c, -1, axis=0) - c
     mid = c + 0.5 * e
+    if not closed:
+        e, mid = e[:-1], mid[:-1]
     # Short arrows of a common size along each edge direction.
     size = 0.3 * np.linalg.norm(e, axis=1).mean()
     norms = np.linalg.norm(e, axis=1, keepdims=True)
@@ -90,19 +98,20 @@ def _arrow_data(c):
 def update_polygon(art, c):
     """Move the artists returned by :func:`plot_polygon` to the polygon ``c``."""
     c = np.asarray(c, dtype=float)[:, :2]
-    art["line"].set_data(*_closed(c).T)
+    closed = art.get("closed", True)
+    art["line"].set_data(*_closed(c, closed).T)
     if "vertices" in art:
         art["vertices"].set_data(*c.T)
     if "first" in art:
         art["first"].set_data([c[0, 0]], [c[0, 1]])
     if "arrows" in art:
         arrows = art["arrows"]
-        if arrows.N != len(c):  # the number of vertices changed: quivers cannot be resized
+        if arrows.N != len(c) - (not closed):  # the number of edges changed: quivers cannot be resized
             color = arrows.get_facecolor()[0]
             arrows.remove()
-            art["arrows"] = _add_arrows(art["ax"], c, color)
+            art["arrows"] = _add_arrows(art["ax"], c, color, closed)
         else:
-            mid, e = _arrow_data(c)
+            mid, e = _arrow_data(c, closed)
             arrows.set_offsets(mid)
             arrows.set_UVC(e[:, 0], e[:, 1])
     return art
@@ -116,7 +125,7 @@ def axis_limits(c, pad=0.12):
 
 
 def plot_snapshots(path, times=None, *, count=8, ncols=None, panel_size=1.9, color="C0", title_fmt="t = {:.3g}",
-                   note=None, common_limits=True):
+                   note=None, common_limits=True, closed=None):
     """Snapshots along a geodesic, one panel per time, with common axis limits.
 
     Parameters
@@ -132,11 +141,14 @@ def plot_snapshots(path, times=None, *, count=8, ncols=None, panel_size=1.9, col
     common_limits : bool
         One scale for all panels (default), or each panel scaled to its own curve (for a path
         that shrinks or grows a lot; say so in the caption).
+    closed : bool, optional
+        Draw closed or open polygons; default: the path's ``closed`` attribute, else closed.
 
     Returns
     -------
     matplotlib.figure.Figure
     """
+    closed = _is_closed(path, closed)
     t, c = path_arrays(path)
     if times is None:
         idx = np.linspace(0, len(t) - 1, count).round().astype(int)
@@ -150,7 +162,7 @@ def plot_snapshots(path, times=None, *, count=8, ncols=None, panel_size=1.9, col
     for ax in axes.flat[len(idx):]:
         ax.set_visible(False)
     for ax, i in zip(axes.flat, idx):
-        plot_polygon(c[i], ax, color=color)
+        plot_polygon(c[i], ax, color=color, closed=closed)
         if not common_limits:
             xlim, ylim = axis_limits(c[i])
         ax.set(xlim=xlim, ylim=ylim, xticks=[], yticks=[])
@@ -159,7 +171,34 @@ def plot_snapshots(path, times=None, *, count=8, ncols=None, panel_size=1.9, col
     return fig
 
 
-def plot_momenta(c, alpha, ax=None, *, color="C3", scale=None, polygon_color="0.6"):
+def compare_snapshots(paths, times, labels, *, panel_size=1.9, colors=None, closed=None):
+    """Several paths at the same times: one row per path, one column per time, one common scale.
+
+    ``paths`` are results of :func:`curvelib.shoot` or ``(t, c)`` tuples; ``labels`` name the rows
+    (drawn at the left of each row); ``closed`` (bool or one per path) defaults to each path's own.
+    Returns a :class:`matplotlib.figure.Figure`.
+    """
+    arrays = [path_arrays(p) for p in paths]
+    kinds = closed if isinstance(closed, (list, tuple)) else [closed] * len(paths)
+    kinds = [_is_closed(p, k) for p, k in zip(paths, kinds)]
+    colors = colors or [f"C{i}" for i in range(len(paths))]
+    times = np.asarray(times, dtype=float)
+    fig = Figure(figsize=(panel_size * len(times), panel_size * len(paths) + 0.3), layout="constrained")
+    axes = fig.subplots(len(paths), len(times), squeeze=False)
+    xlim, ylim = axis_limits(np.concatenate([c.reshape(-1, c.shape[-1])[:, :2] for _, c in arrays]))
+    for row, ((t, c), label, color, kind) in enumerate(zip(arrays, labels, colors, kinds)):
+        for col, time in enumerate(times):
+            ax = axes[row, col]
+            i = int(np.abs(t - time).argmin())
+            plot_polygon(c[i], ax, color=color, closed=kind)
+            ax.set(xlim=xlim, ylim=ylim, xticks=[], yticks=[])
+            if row == 0:
+                ax.set_title(f"t = {t[i]:.2f}", fontsize=9)
+        axes[row, 0].set_ylabel(label, fontsize=9)
+    return fig
+
+
+def plot_momenta(c, alpha, ax=None, *, color="C3", scale=None, polygon_color="0.6", closed=True):
     """Draw the momentum's point masses :math:`\\alpha^i` as arrows at the vertices of ``c``.
 
     ``scale`` converts momentum to length; by default the longest arrow is 0.35 times the
@@ -167,7 +206,7 @@ def plot_momenta(c, alpha, ax=None, *, color="C3", scale=None, polygon_color="0.
     """
     ax = _new_axes(ax)
     c, alpha = np.asarray(c, dtype=float)[:, :2], np.asarray(alpha, dtype=float)[:, :2]
-    plot_polygon(c, ax, color=polygon_color, orientation=False, first_vertex=False)
+    plot_polygon(c, ax, color=polygon_color, orientation=False, first_vertex=False, closed=closed)
     if scale is None:
         size = np.abs(alpha).max()
         scale = (0.35 * np.linalg.norm(np.roll(c, -1, 0) - c, axis=1).mean() / size) if size > 0 else 1.0
@@ -176,7 +215,8 @@ def plot_momenta(c, alpha, ax=None, *, color="C3", scale=None, polygon_color="0.
     return q
 
 
-def animate(paths, *, titles=None, frames=None, interval=60, panel_size=3.2, colors=None, dpi=80, suptitle=None):
+def animate(paths, *, titles=None, frames=None, interval=60, panel_size=3.2, colors=None, dpi=80, suptitle=None,
+            closed=None):
     """Animate one or several geodesics side by side.
 
     Parameters
@@ -193,6 +233,8 @@ def animate(paths, *, titles=None, frames=None, interval=60, panel_size=3.2, col
         Resolution of the frames; with ``to_jshtml()`` the HTML size is roughly
         ``frames * (panel_size * dpi)**2 * 0.1`` bytes, well inside matplotlib's embed limit
         for the defaults.
+    closed : bool or list of bool, optional
+        Draw each path as a closed or an open polygon; default: each path's ``closed`` attribute.
 
     Returns
     -------
@@ -202,6 +244,8 @@ def animate(paths, *, titles=None, frames=None, interval=60, panel_size=3.2, col
     if hasattr(paths, "c") or (isinstance(paths, tuple) and len(paths) == 2 and np.ndim(paths[0]) == 1):
         paths = [paths]
     arrays = [path_arrays(p) for p in paths]
+    kinds = closed if isinstance(closed, (list, tuple)) else [closed] * len(paths)
+    kinds = [_is_closed(p, k) for p, k in zip(paths, kinds)]
     titles = titles or [None] * len(arrays)
     colors = colors or [f"C{i}" for i in range(len(arrays))]
     t0 = arrays[0][0]
@@ -210,9 +254,9 @@ def animate(paths, *, titles=None, frames=None, interval=60, panel_size=3.2, col
     fig = Figure(figsize=(panel_size * len(arrays), panel_size + 0.35), dpi=dpi, layout="constrained")
     axes = fig.subplots(1, len(arrays), squeeze=False)[0]
     arts, stamp = [], []
-    for ax, (t, c), title, color in zip(axes, arrays, titles, colors):
+    for ax, (t, c), title, color, kind in zip(axes, arrays, titles, colors, kinds):
         xlim, ylim = axis_limits(c)
-        art = plot_polygon(c[0], ax, color=color)
+        art = plot_polygon(c[0], ax, color=color, closed=kind)
         ax.set(xlim=xlim, ylim=ylim, xticks=[], yticks=[])
         if title:
             ax.set_title(title, fontsize=10)

@@ -132,6 +132,8 @@ class GeodesicExplorer(_Explorer):
     reference : callable, optional
         ``reference(t, scale, k) -> (n * k, d)``: a polygon drawn dashed for comparison (e.g.
         a closed form), given the time, the velocity scale and the subdivision.
+    closed : bool
+        ``False``: an open polygon (Remark 4.4), shot and drawn as such.
 
     Attributes
     ----------
@@ -141,15 +143,18 @@ class GeodesicExplorer(_Explorer):
     """
 
     def __init__(self, c0, u0, *, t_max=2 * np.pi, n_times=161, subdivisions=(1, 2, 3, 4), reference=None,
-                 scale_range=(0.0, 2.0)):
+                 scale_range=(0.0, 2.0), closed=True):
         self.c0, self.u0 = np.asarray(c0, dtype=float), np.asarray(u0, dtype=float)
+        self.closed = bool(closed)
         self.times = np.linspace(0.0, float(t_max), int(n_times))
         self.reference = reference
         n = len(self.c0)
+        edges = n if self.closed else n - 1
         self.time = _time_slider(t_max, n_times)
         self.scale = widgets.FloatSlider(value=1.0, min=scale_range[0], max=scale_range[1], step=0.05,
                                          description="velocity ×", continuous_update=False)
-        self.points = widgets.SelectionSlider(options=[(str(n * k), k) for k in subdivisions], value=subdivisions[0],
+        self.points = widgets.SelectionSlider(options=[(str(edges * k + n - edges), k) for k in subdivisions],
+                                              value=subdivisions[0],
                                               description="points", continuous_update=False)
         super().__init__([self.time, self.scale, self.points], (4.2, 4.2))
         self.ax = self.figure.add_subplot()
@@ -157,13 +162,14 @@ class GeodesicExplorer(_Explorer):
         xlim, ylim = axis_limits(self.geodesic.c)
         self.ax.set(xlim=xlim, ylim=ylim)
         self._ref_line = self.ax.plot([], [], "--", color="0.5", lw=1)[0] if reference is not None else None
-        self.art = plot_polygon(self.geodesic.c[0], self.ax)
+        self.art = plot_polygon(self.geodesic.c[0], self.ax, closed=self.closed)
         self.redraw()
 
     def recompute(self):
         """Shoot the geodesic for the current velocity scale and subdivision."""
-        k = self.points.value
-        self.geodesic = shoot(subdivide(self.c0, k), self.scale.value * subdivide(self.u0, k), self.times)
+        k, closed = self.points.value, self.closed
+        self.geodesic = shoot(subdivide(self.c0, k, closed=closed), self.scale.value * subdivide(self.u0, k, closed=closed),
+                              self.times, closed=closed)
 
     def current_polygon(self):
         """``(t, c)``: the sample of the geodesic nearest to the time slider."""
@@ -175,7 +181,7 @@ class GeodesicExplorer(_Explorer):
         update_polygon(self.art, c)
         if self._ref_line is not None:
             ref = np.asarray(self.reference(t, self.scale.value, self.points.value))[:, :2]
-            self._ref_line.set_data(*np.vstack([ref, ref[:1]]).T)
+            self._ref_line.set_data(*(np.vstack([ref, ref[:1]]) if self.closed else ref).T)
         g = self.geodesic
         note = "" if g.success else f" — stopped: {g.message}"
         self.status.value = f"n = {len(c)} points, t = {t:.2f}, energy = {g.energy[0]:.4g}{note}"
