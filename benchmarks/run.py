@@ -44,6 +44,22 @@ def baseline_acceleration(c, u):
     return g_cu * u - 0.5 * g_uu * c + S
 
 
+def baseline_open_acceleration(c, u):
+    """Direct transcription of Theorem 4.8 for open polygons (Remark 4.4): n - 1 edges, no pi_0, trapezoid centroid."""
+    d = c.shape[1]
+    e, du = np.diff(c, axis=0), np.diff(u, axis=0)
+    ell = np.linalg.norm(e, axis=1)
+    L = ell.sum()
+    g_cu = np.sum(np.sum(du * e, axis=1) / ell) / L
+    g_uu = np.sum(np.sum(du * du, axis=1) / ell) / L
+    w = (np.sum(e * du, axis=1) / ell**3)[:, None] * du - 0.5 * (np.sum(du * du, axis=1) / ell**3)[:, None] * e
+    S = np.concatenate([np.zeros((1, d)), np.cumsum(w * ell[:, None], axis=0)])
+    weights = np.ones(len(c))
+    weights[[0, -1]] = 0.5
+    S -= weights @ S / weights.sum()
+    return g_cu * u - 0.5 * g_uu * c + S
+
+
 def smooth_curve(n, d=2):
     th = 2 * np.pi * np.arange(n) / n
     c = np.zeros((n, d))
@@ -82,6 +98,41 @@ def bench_acceleration(sizes):
           f"takes >= {floor:.2f} ns/vertex; the kernel at n = {int(ns[-1])} is {1e9 * tk[-1] / ns[-1] / floor:.0f}x that floor")
     print("(ratio = baseline / the coordinate-major kernel as used inside shoot, buffers reused; the API column adds\n"
           " input validation, the (n, d) -> (d, n) copies and fresh buffers)")
+
+
+def bench_open_acceleration(n):
+    print("\n## geodesic_acceleration for open polygons (Remark 4.4) beside closed ones, d = 2")
+    c, u = smooth_curve(n)
+    weights = np.ones(n)
+    weights[[0, -1]] = 0.5
+    co, uo = c - weights @ c / weights.sum(), u - weights @ u / weights.sum()
+    rows = {}
+    for closed, (cc, uu), baseline in ((True, (c, u), baseline_acceleration), (False, (co, uo), baseline_open_acceleration)):
+        ccm, ucm = np.ascontiguousarray(cc.T), np.ascontiguousarray(uu.T)
+        kernel = AccelerationKernel(2, n, closed)
+        np.testing.assert_allclose(kernel(ccm, ucm)[0].T, baseline(cc, uu), rtol=1e-9, atol=1e-9)
+        rows[closed] = (median_time(lambda: kernel(ccm, ucm), repeat=7), median_time(lambda: baseline(cc, uu), repeat=7))
+    for closed, (tk, tb) in rows.items():
+        print(f"{'closed' if closed else 'open':>7}: kernel {1e9 * tk / n:.1f} ns/vertex, direct transcription "
+              f"{1e9 * tb / n:.1f} ns/vertex, ratio {tb / tk:.2f}")
+    print(f"n = {n}: open/closed kernel time {rows[False][0] / rows[True][0]:.2f}; speed-up ratios open/closed "
+          f"{(rows[False][1] / rows[False][0]) / (rows[True][1] / rows[True][0]):.2f}")
+
+
+def bench_rotations(n=2000):
+    print("\n## horizontal_projection (Remark 4.3), d = 3")
+    from curvelib.verification.dense import dense_horizontal_projection
+
+    rng = np.random.default_rng(0)
+    c, u = smooth_curve(n, 3)
+    c[:, 2] = 0.3 * np.sin(3 * 2 * np.pi * np.arange(n) / n)
+    u = rng.normal(size=c.shape)
+    t_fast = median_time(lambda: cl.horizontal_projection(c, u), repeat=9)
+    m = 300
+    t_dense = median_time(lambda: dense_horizontal_projection(c[::n // m], u[::n // m]), repeat=3)
+    t_fast_m = median_time(lambda: cl.horizontal_projection(c[::n // m], u[::n // m]), repeat=9)
+    print(f"n = {n}: {1e3 * t_fast:.2f} ms; n = {m}: {1e3 * t_fast_m:.2f} ms, dense (nd x nd) reference "
+          f"{1e3 * t_dense:.1f} ms (ratio {t_dense / t_fast_m:.0f}x)")
 
 
 def measure_bandwidth(n=2 * 10**7):
@@ -169,7 +220,9 @@ def main():
     sizes = [10**3, 10**4, 10**5] if args.quick else [10**4, 10**5, 10**6]
     print("# curvelib benchmarks (median of repetitions; this machine)")
     bench_acceleration(sizes)
+    bench_open_acceleration(sizes[-1])
     bench_velocity()
+    bench_rotations()
     bench_shoot(10**4 if args.quick else 10**5)
     bench_planar(10**3 if args.quick else 10**4)
     bench_widget()

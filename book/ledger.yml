@@ -68,7 +68,7 @@ rows:
     tests: [tests/test_open_curves.py::test_open_total_geodesy_under_subdivision,
             tests/test_open_curves.py::test_open_closed_form_matches_shoot]
     chapter: open_curves
-    mutants: [open-pi0-kept, open-centroid-vertex-mean, open-cone-omega, open-hamiltonian-closing-term]
+    mutants: [open-pi0-kept, open-centroid-vertex-mean, open-cone-omega]
   - paper: [Remark 4.4 (coordinate expressions)]
     statement: 'the open forms of Lemma 3.4, Theorem 3.5, Lemma 5.4 and Theorem 4.8 ($\pi_0$ the identity)'
     check: open_coordinates

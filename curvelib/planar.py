@@ -150,7 +150,7 @@ def _cone_geodesic(x0, dx0, weights, t, flat=False):
 
 @dataclass
 class PlanarGeodesic:
-    """Result of :func:`exact_planar_geodesic`: ``t`` (T,), ``c`` (T, n, 2), ``w`` (T, n), ``status``, ``message``."""
+    """Result of :func:`exact_planar_geodesic`: ``t`` (T,), ``c`` (T, n, 2), ``w`` (T, edges), ``status``, ``message``."""
 
     t: np.ndarray
     c: np.ndarray
@@ -158,6 +158,7 @@ class PlanarGeodesic:
     status: str
     message: str
     t_stop: float
+    closed: bool = True
 
     @property
     def success(self) -> bool:
@@ -260,10 +261,9 @@ def exact_planar_geodesic(c0, u0, t, *, closed: bool = True, collapse_tol: float
         return PlanarGeodesic(t=t[:k], c=basic_mapping(w[:k], closed=closed), w=w[:k], status="edge_collapse",
                               message=f"w vanishes on an edge at t = {t_collapse:.6g} (shortest edge < "
                                       f"{collapse_tol:g} x length): the curve leaves the immersions",
-                              t_stop=float(t_collapse))
+                              t_stop=float(t_collapse), closed=closed)
     return PlanarGeodesic(t=t, c=basic_mapping(w, closed=closed), w=w, status="completed",
-                          message="all requested times reached",
-                          t_stop=float(t[-1]))
+                          message="all requested times reached", t_stop=float(t[-1]), closed=closed)
 
 
 def _first_collapse(w_at, t, w, tol):

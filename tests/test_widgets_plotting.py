@@ -115,3 +115,26 @@ def test_explorer_sweep_and_static_preview():
     assert ex.scale.value == 1.5 and ex.preview_svg() != first
     html = jshtml(anim)
     assert html.count("frames[") >= 2 or "frames" in html
+
+
+def test_open_polygons_are_drawn_open():
+    """Remark 4.4: an open polygon has no edge from its last vertex back to the first, in every plot."""
+    from curvelib.plotting import compare_snapshots
+
+    c = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.5]])
+    art = plot_polygon(c, closed=False)
+    np.testing.assert_allclose(art["line"].get_xydata(), c)
+    assert art["arrows"].N == 3
+    update_polygon(art, cl.subdivide(c, 2, closed=False))
+    assert art["arrows"].N == 6 and len(art["line"].get_xydata()) == 7
+    g = cl.shoot(c, 0.3 * np.ones_like(c) * [[1, 0], [0, 1], [-1, 0], [0, -1]], np.linspace(0, 0.5, 6), closed=False)
+    fig = plot_snapshots(g, [0, 0.5])                       # closed=False read from the result
+    assert len(fig.axes[0].lines[0].get_xydata()) == 4
+    fig = compare_snapshots([g, (g.t, g.c)], [0, 0.5], ["open", "as closed"])
+    assert len(fig.axes[0].lines[0].get_xydata()) == 4 and len(fig.axes[2].lines[0].get_xydata()) == 5
+    anim = animate([g], frames=3)
+    assert len(anim._curvelib_figure.axes[0].lines[0].get_xydata()) == 4
+    ex = GeodesicExplorer(c, g.u[0], closed=False, n_times=11, t_max=0.5, subdivisions=(1, 2))
+    assert [label for label, _ in ex.points.options] == ["4", "7"]
+    ex.points.value = 2
+    assert ex.geodesic.c.shape[1] == 7 and ex.geodesic.closed is False
