@@ -7,8 +7,9 @@ shape ``(n, d)``; see :mod:`curvelib.operators` for the conventions.
 
 import importlib
 
-from . import examples, planar, rotations, solitons, topology, unscaled
+from . import distances, examples, planar, rotations, solitons, topology, unscaled
 from .conservation import angular_momentum, energy, linear_momentum, scaling_momentum
+from .distances import BoundaryGeodesic, distance, geodesic_between
 from .examples import self_intersection, self_intersection_8, subdivide
 from .geodesic import GeodesicResult, geodesic_acceleration, shoot
 from .hamiltonian import (
@@ -72,7 +73,7 @@ def __dir__():
 
 __all__ = [
     # modules
-    "examples", "planar", "rotations", "solitons", "topology", "unscaled",
+    "distances", "examples", "planar", "rotations", "solitons", "topology", "unscaled",
     # Sections 2-3: operators, metric, cometric
     "centroid", "curve_length", "d_s", "d_s_adjoint", "d_s_adjoint_inverse", "d_s_inverse", "divide_ds", "edge_lengths",
     "edge_vectors", "pi_0", "pi_1", "tail_sums", "times_ds", "metric", "momentum", "cometric",
@@ -82,8 +83,9 @@ __all__ = [
     "hamiltonian_gradient", "shoot_hamiltonian", "energy", "linear_momentum", "angular_momentum",
     "scaling_momentum", "grid", "point_masses", "pair_momentum", "self_intersection", "self_intersection_8",
     "subdivide", "winding_number", "turning_number", "self_intersections", "min_nonadjacent_distance", "close_far_pair",
-    # Remark 4.3: curves modulo rotations
-    "horizontal_projection", "vertical_space", "vertical_norm", "rotation_generators",
+    # Remark 4.3: curves modulo rotations; distances between polygons
+    "horizontal_projection", "vertical_space", "vertical_norm", "rotation_generators", "geodesic_between", "distance",
+    "BoundaryGeodesic",
     # Sections 6-7: landmarks and the basic mapping
     "LDDMMResult", "gaussian_kernel", "lddmm_hamiltonian", "lddmm_gradient", "lddmm_shoot",
     "momentum_from_velocity", "min_pairwise_distance", "exact_planar_geodesic",

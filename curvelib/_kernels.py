@@ -101,7 +101,7 @@ def d_s_inverse(ell: np.ndarray, k: np.ndarray, closed: bool = True) -> np.ndarr
     if closed:
         h = exclusive_cumsum(k * ell[:, None])
     else:
-        h = np.zeros((len(k) + 1,) + k.shape[1:])
+        h = np.zeros((len(k) + 1,) + k.shape[1:], dtype=k.dtype)
         np.cumsum(k * ell[:, None], axis=0, out=h[1:])
     h -= centroid(h, closed)
     return h
@@ -112,7 +112,7 @@ def d_s_adjoint(ell: np.ndarray, beta: np.ndarray, closed: bool = True) -> np.nd
     b = beta / ell[:, None]
     if closed:
         return np.roll(b, 1, axis=0) - b
-    out = np.zeros((len(b) + 1,) + b.shape[1:])
+    out = np.zeros((len(b) + 1,) + b.shape[1:], dtype=b.dtype)
     out[1:] += b
     out[:-1] -= b
     return out

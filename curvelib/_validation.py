@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["check_closed", "as_real_array", "check_finite", "check_sum_zero", "as_polygon", "as_vertex_field", "as_times",
+__all__ = ["check_bool", "check_closed", "as_real_array", "check_finite", "check_sum_zero", "as_polygon", "as_vertex_field", "as_times",
            "as_positive_scalar", "check_edge_lengths"]
 
 
@@ -32,6 +32,13 @@ def check_finite(arr: np.ndarray, name: str) -> None:
     if not np.all(np.isfinite(arr)):
         bad = np.argwhere(~np.isfinite(arr))[0]
         raise ValueError(f"{name} must be finite; found {arr[tuple(bad)]} at index {tuple(bad.tolist())}")
+
+
+def check_bool(value, name: str) -> bool:
+    """A flag must be a bool: ``closed=0`` or ``scale_invariant="no"`` are mistakes, not choices."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, got {value!r}")
+    return bool(value)
 
 
 def check_closed(closed) -> bool:

@@ -23,7 +23,7 @@ import numpy as np
 
 from . import _kernels as kern
 from ._integrate import MAX_NFEV, check_solver_options, check_tolerances, integrate
-from ._validation import as_polygon, as_times, as_vertex_field, check_closed, check_edge_lengths
+from ._validation import as_polygon, as_times, as_vertex_field, check_bool, check_closed, check_edge_lengths
 from .conservation import energy
 from .unscaled import unscaled_acceleration
 
@@ -302,7 +302,7 @@ def shoot(c0, u0, t, *, closed: bool = True, scale_invariant: bool = True, rtol:
     True
     """
     check_solver_options(solver_options, "shoot")
-    closed, scale_invariant = check_closed(closed), _check_bool(scale_invariant, "scale_invariant")
+    closed, scale_invariant = check_closed(closed), check_bool(scale_invariant, "scale_invariant")
     c0 = as_polygon(c0, "c0", closed=closed)
     u0 = as_vertex_field(u0, c0.shape, "u0")
     t = as_times(t)
@@ -356,8 +356,3 @@ def shoot(c0, u0, t, *, closed: bool = True, scale_invariant: bool = True, rtol:
                           t_stop=run.t_stop / q, centroid=centroid * p, drift=drift * p, nfev=run.nfev,
                           closed=closed, scale_invariant=scale_invariant, solver=run.solver)
 
-
-def _check_bool(value, name: str) -> bool:
-    if not isinstance(value, (bool, np.bool_)):
-        raise TypeError(f"{name} must be True or False, got {value!r}")
-    return bool(value)

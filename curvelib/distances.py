@@ -1,0 +1,504 @@
+r"""Geodesics between two polygons and their distance: the boundary value problem of Theorem 4.8.
+
+Two polygons ``c1, c2`` with the same number of vertices (vertex ``i`` corresponds to vertex
+``i``: reparametrizations are *not* factored out, translations are) are joined by the geodesic
+:math:`c(t)`, :math:`t \in [0, 1]`, with :math:`c(0) = c_1`, :math:`c(1) = c_2`; its length
+:math:`\sqrt{G_{c}(c_t, c_t)}` (constant along it) is the distance it realises.
+
+- Any ``d`` (:func:`geodesic_between`, ``method="shooting"``): find the initial velocity ``u0``
+  with ``shoot(c1, u0, [0, 1]).c[-1] = c2`` by Levenberg-Marquardt
+  (:func:`scipy.optimize.least_squares`) with the exact Jacobian of the endpoint map from the
+  variational equations :math:`\dot\Phi = Df(y)\Phi` of the geodesic equation, whose right-hand
+  side :math:`Df(y)\Phi` is evaluated by complex-step differentiation (exact to round-off, all
+  ``n d`` directions in one vectorised call).  Started from the straight line ``c2 - c1``.  The
+  result says whether it converged; a distance is never returned from a failed solve.
+- Open planar curves (``method="exact"``, Remark 4.4 and Section 7): the lift of an open curve is
+  unconstrained, a cone over a sphere for :math:`G` and a flat space without :math:`1/\ell_c`, so
+  the geodesic is known in closed form.  Each edge's lift has a sign of its own; the sign pattern
+  that makes every :math:`\langle x_1^i, s_i x_2^i\rangle \ge 0` maximises :math:`\langle y_1, y_2\rangle`
+  and is the shortest (and keeps every edge away from zero along the path).
+- Closed planar curves modulo rotations (``method="exact"``): the lift lies on the cone over the
+  Stiefel manifold of 2-frames (Section 7), and rotating a curve by :math:`\psi` turns its frame by
+  :math:`\psi/2`, so the quotient is the cone over the *oriented Grassmannian* of 2-planes: the
+  distance is :math:`\sqrt{4\log^2(r_2/r_1) + 2(\theta_1^2 + \theta_2^2)}` with the principal angles
+  :math:`\theta_k` of the two planes (:math:`\theta_2 \to \pi - \theta_2` when the orientations
+  disagree), minimised over the edge signs of the second lift.  The sign pattern is a genuine
+  choice here (no single sign per edge is best independently): the search is exhaustive for
+  small ``n`` and a local search otherwise (see ``sign_search``).
+- Modulo rotations: the distance minimised over rotations :math:`R c_2`, :math:`R \in SO(d)`.  At
+  the optimum the geodesic is horizontal (its angular momentum vanishes, Remark 4.3), which closes
+  the system: unknowns ``u0`` and the rotation's angles, equations the endpoint and zero angular
+  momentum.  Started from the Procrustes (Kabsch) rotation.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import expm, expm_frechet
+from scipy.sparse.linalg import LinearOperator, gmres
+
+from . import _kernels as kern
+from ._integrate import integrate
+from ._validation import as_polygon, check_bool, check_closed
+from .geodesic import shoot
+from .metric import momentum
+from .planar import exact_planar_geodesic, lift
+from .rotations import rotation_generators
+from .unscaled import unscaled_acceleration
+
+__all__ = ["geodesic_between", "distance", "BoundaryGeodesic"]
+
+#: Budget of right-hand-side evaluations of one shot inside the Newton iteration: a trial step that
+#: would need more (a velocity far too large, a near-collapse) counts as a failed trial.
+_MAX_NFEV = 4_000
+
+
+@dataclass
+class BoundaryGeodesic:
+    """The geodesic from ``c1`` to (the rotated) ``c2``, as returned by :func:`geodesic_between`.
+
+    Attributes
+    ----------
+    distance : float
+        Length of the geodesic, :math:`\\sqrt{G_{c_1}(u_0, u_0)}`; ``nan`` unless ``success``.
+    u0 : ndarray, shape (n, d)
+        Initial velocity at ``c1`` (centroid zero).
+    t : ndarray, shape (T,)
+    c : ndarray, shape (T, n, d)
+        The geodesic, as :func:`curvelib.shoot` returns it (centroid zero).
+    rotation : ndarray, shape (d, d)
+        The rotation ``R`` applied to ``c2`` (the identity unless ``modulo_rotations``): the
+        path ends at ``c2 @ R.T`` (centred).
+    residual : float
+        Largest vertex distance between the end of the path and the target, relative to the
+        target's size (its largest vertex norm).
+    status : str
+        ``"converged"``, ``"not_converged"`` (the iteration stopped above the tolerance),
+        ``"edge_collapse"`` (the shot geodesic leaves the immersions) or ``"identical"``
+        (``c1`` and ``c2`` coincide: distance 0).
+    message : str
+    iterations : int
+        Newton steps of the shooting method (0 for the closed form).
+    method : str
+        ``"shooting"`` or ``"exact"``.
+    """
+
+    distance: float
+    u0: np.ndarray
+    t: np.ndarray
+    c: np.ndarray
+    rotation: np.ndarray
+    residual: float
+    status: str
+    message: str
+    iterations: int
+    method: str
+
+    @property
+    def success(self) -> bool:
+        return self.status in ("converged", "identical")
+
+
+# ---------------------------------------------------------------- the batched acceleration
+
+def _acceleration_batch(c, u, closed):
+    """Theorem 4.8 on arrays ``(..., n, d)``, real or complex (for complex-step derivatives).
+
+    The same formula as :class:`curvelib.geodesic.AccelerationKernel`, written with plain array
+    operations along the last two axes so that a batch of perturbed states is one call and
+    ``sqrt`` of a complex squared length stays analytic (no ``abs``).
+    """
+    if closed:
+        e, du = np.roll(c, -1, axis=-2) - c, np.roll(u, -1, axis=-2) - u
+    else:
+        e, du = np.diff(c, axis=-2), np.diff(u, axis=-2)
+    ell2 = np.einsum("...k,...k->...", e, e)
+    ell = np.sqrt(ell2)
+    length = ell.sum(axis=-1)
+    ed, dd = np.einsum("...k,...k->...", e, du), np.einsum("...k,...k->...", du, du)
+    g_cu = (ed / ell).sum(axis=-1) / length
+    g_uu = (dd / ell).sum(axis=-1) / length
+    m = (ed / ell2)[..., None] * du - 0.5 * (dd / ell2)[..., None] * e
+    if closed:
+        m = m - ell[..., None] * (m.sum(axis=-2) / length[..., None])[..., None, :]
+    n = c.shape[-2]
+    h = np.zeros(c.shape, dtype=np.result_type(c, u))
+    h[..., 1:, :] = np.cumsum(m[..., :n - 1, :], axis=-2)
+    h = h - np.einsum("i,...ik->...k", kern.section_weights(n, closed), h)[..., None, :]
+    return g_cu[..., None, None] * u - 0.5 * g_uu[..., None, None] * c + h
+
+
+def _tangent_endpoint(c1, u0, v, closed, scale_invariant, rtol):
+    r"""``(c(1), D c(1)[v])``: the endpoint of the geodesic from ``(c1, u0)`` and its derivative along ``v``.
+
+    Integrates the geodesic equation together with its variational equation
+    :math:`\dot p = Df(y)\,p`, :math:`p(0) = (0, v)`; the product :math:`Df(y)p` is a complex step,
+    ``Im f(y + i s p) / s`` with ``s = 1e-30``, exact to round-off.  ``v`` has shape ``(n, d)``.
+    """
+    n, d = c1.shape
+    nd = n * d
+    step = 1e-30
+    if scale_invariant:
+        def acc(c, u):
+            return _acceleration_batch(c, u, closed)
+    else:
+        def acc(c, u):
+            return unscaled_acceleration(c, u, closed)[0]
+
+    def rhs(_t, y):
+        c, u, pc, pu = (y[k * nd:(k + 1) * nd].reshape(n, d) for k in range(4))
+        perturbed = acc(c + 1j * step * pc, u + 1j * step * pu)
+        return np.concatenate((u.ravel(), perturbed.real.ravel(), pu.ravel(), (perturbed.imag / step).ravel()))
+
+    y0 = np.concatenate((c1.ravel(), u0.ravel(), np.zeros(nd), v.ravel()))
+    scale = float(kern.lengths(kern.edges(c1, closed)).sum())
+    atol = np.concatenate((np.full(2 * nd, rtol * scale), np.full(2 * nd, rtol * max(np.abs(v).max(), 1e-300))))
+    run = integrate(rhs, np.array([0.0, 1.0]), y0, rtol=rtol, atol=atol, method="DOP853", max_nfev=_MAX_NFEV)
+    if run.status != "completed":
+        return None, None
+    y = run.y[-1]
+    return y[:nd].reshape(n, d), y[2 * nd:3 * nd].reshape(n, d)
+
+
+# ---------------------------------------------------------------- public API
+
+def _validated_pair(c1, c2, closed):
+    closed = check_closed(closed)
+    c1 = as_polygon(c1, "c1", closed=closed)
+    c2 = as_polygon(c2, "c2", closed=closed)
+    if c1.shape != c2.shape:
+        raise ValueError(f"c1 and c2 must have the same shape (vertex i corresponds to vertex i); got {c1.shape} "
+                         f"and {c2.shape}. Resample one of them first (reparametrizations are not factored out).")
+    return closed, c1 - kern.centroid(c1, closed), c2 - kern.centroid(c2, closed)
+
+
+def _kabsch(c1, c2):
+    """The rotation ``R`` minimising ``|c1 - c2 @ R.T|`` (Euclidean, vertex by vertex), ``det R = 1``."""
+    U, _, Vt = np.linalg.svd(c1.T @ c2)
+    D = np.eye(c1.shape[1])
+    D[-1, -1] = np.sign(np.linalg.det(U @ Vt)) or 1.0
+    return U @ D @ Vt
+
+
+def geodesic_between(c1, c2, *, closed: bool = True, scale_invariant: bool = True, modulo_rotations: bool = False,
+                     method: str = "auto", samples: int = 21, tol: float = 1e-10, max_iter: int = 25,
+                     u0=None, sign_search: str = "auto") -> BoundaryGeodesic:
+    r"""The geodesic of :math:`G` from ``c1`` to ``c2`` and its length: the boundary value problem of Theorem 4.8.
+
+    Parameters
+    ----------
+    c1, c2 : array_like, shape (n, d)
+        Two polygons with the same number of vertices; vertex ``i`` of one corresponds to vertex
+        ``i`` of the other (reparametrizations are not factored out).  Translations are: both are
+        centred.
+    closed : bool
+        ``False``: open polygons (Remark 4.4).
+    scale_invariant : bool
+        ``False``: the metric without :math:`1/\ell_c` (:mod:`curvelib.unscaled`).
+    modulo_rotations : bool
+        Minimise also over rotations of ``c2`` (Remark 4.3); ``rotation`` reports the optimum.
+    method : str
+        ``"shooting"`` (any ``d``), ``"exact"`` (planar curves: open ones, and closed ones modulo
+        rotations under :math:`G`; the closed forms of the module docstring) or ``"auto"`` (exact
+        where available).
+    samples : int
+        Number of times in :math:`[0, 1]` at which the path is returned.
+    tol : float
+        Tolerance on the endpoint residual (relative to the size of ``c2``).
+    max_iter : int
+        Budget of Newton steps of the shooting method (each solves its linear system by GMRES with
+        at most 80 exact directional derivatives of the endpoint map).
+    u0 : array_like, shape (n, d), optional
+        Initial guess of the velocity (default: ``c2 - c1`` after centring and rotating).
+    sign_search : str
+        Closed planar curves modulo rotations: how the sign pattern of the lift is chosen,
+        ``"exhaustive"`` (all :math:`2^{n-1}` patterns; exact), ``"local"`` (a sweep over
+        rotations, then single flips until none helps) or ``"auto"`` (exhaustive for
+        ``n <= 16``).
+
+    Returns
+    -------
+    BoundaryGeodesic
+        Check ``status`` (or ``success``): a failed solve reports ``"not_converged"`` or
+        ``"edge_collapse"`` with ``distance = nan``, never a wrong number.
+    """
+    closed, c1, c2 = _validated_pair(c1, c2, closed)
+    scale_invariant = check_bool(scale_invariant, "scale_invariant")
+    modulo_rotations = check_bool(modulo_rotations, "modulo_rotations")
+    if method not in ("auto", "shooting", "exact"):
+        raise ValueError(f"method must be 'auto', 'shooting' or 'exact', got {method!r}")
+    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples < 2:
+        raise ValueError(f"samples must be an integer >= 2, got {samples!r}")
+    n, d = c1.shape
+    planar_open = d == 2 and not closed
+    planar_closed_exact = d == 2 and closed and modulo_rotations and scale_invariant
+    if method == "exact" and not (planar_open or planar_closed_exact):
+        raise ValueError("method='exact' needs planar polygons (d = 2) that are open, or closed with "
+                         "modulo_rotations=True and scale_invariant=True; use method='shooting'")
+    if sign_search not in ("auto", "exhaustive", "local"):
+        raise ValueError(f"sign_search must be 'auto', 'exhaustive' or 'local', got {sign_search!r}")
+    t = np.linspace(0.0, 1.0, int(samples))
+    size = float(np.abs(c2).max())
+    if np.abs(c1 - c2).max() <= 1e-14 * size and not modulo_rotations:
+        return BoundaryGeodesic(0.0, np.zeros_like(c1), t, np.repeat(c1[None], len(t), 0), np.eye(d), 0.0,
+                                "identical", "c1 and c2 coincide (up to translation)", 0, "none")
+    if planar_open and method in ("auto", "exact"):
+        return _exact_open_planar(c1, c2, t, scale_invariant, modulo_rotations)
+    if planar_closed_exact and method in ("auto", "exact"):
+        return _exact_closed_planar_modulo_rotations(c1, c2, t, sign_search)
+    return _shooting(c1, c2, t, closed, scale_invariant, modulo_rotations, tol, max_iter, u0)
+
+
+def distance(c1, c2, **options) -> float:
+    """The geodesic distance from ``c1`` to ``c2``: ``geodesic_between(c1, c2, **options).distance``.
+
+    Raises ``RuntimeError`` with the solver's message if the boundary value problem was not solved.
+    """
+    res = geodesic_between(c1, c2, **options)
+    if not res.success:
+        raise RuntimeError(f"no geodesic found ({res.status}): {res.message}")
+    return res.distance
+
+
+# ---------------------------------------------------------------- open planar curves, exactly
+
+def _exact_open_planar(c1, c2, t, scale_invariant, modulo_rotations):
+    n = len(c1)
+    dtheta = 2 * np.pi / (n - 1)
+    w1, w2 = lift(c1, closed=False), lift(c2, closed=False)
+    z = np.conj(w1) * w2 * dtheta                 # <x1_i, x2_i> = Re z_i, per edge
+    if modulo_rotations:
+        # rotating c2 by psi multiplies w2 by exp(i psi / 2): maximise |sum_i s_i z_i| over signs and
+        # psi.  For a direction v the best signs are sign Re(conj(v) z_i); they change only where v is
+        # perpendicular to some z_i, so the candidates are the 2(n - 1) arcs between those directions.
+        angles = np.angle(z)
+        cuts = np.sort(np.mod(np.concatenate([angles + np.pi / 2, angles - np.pi / 2]), 2 * np.pi))
+        mids = 0.5 * (cuts + np.roll(cuts, -1) + 2 * np.pi * (np.arange(len(cuts)) == len(cuts) - 1))
+        signs = np.sign(np.real(np.exp(-1j * mids)[:, None] * z[None, :]))
+        totals = signs @ z
+        k = int(np.abs(totals).argmax())
+        s = signs[k]
+        phase = np.conj(totals[k]) / abs(totals[k])          # exp(i psi / 2) aligns sum s_i z_i with R+
+        psi = 2 * np.angle(phase)
+        rotation = np.array([[np.cos(psi), -np.sin(psi)], [np.sin(psi), np.cos(psi)]])
+        w2 = w2 * phase
+    else:
+        rotation = np.eye(2)
+        s = np.sign(np.real(z))
+    s[s == 0] = 1.0
+    x1, x2 = w1, s * w2                                   # complex form of (e, f)
+    r1, r2 = np.sqrt(dtheta * np.sum(np.abs(x1) ** 2)), np.sqrt(dtheta * np.sum(np.abs(x2) ** 2))
+    if scale_invariant:
+        y1, y2 = x1 / r1, x2 / r2
+        cos_phi = dtheta * np.sum(np.real(np.conj(y1) * y2))
+        normal = y2 - cos_phi * y1
+        sin_phi = float(np.sqrt(dtheta * np.sum(np.abs(normal) ** 2)))
+        phi, log_ratio = float(np.arctan2(sin_phi, cos_phi)), float(np.log(r2 / r1))
+        tangent = normal * (phi / sin_phi) if sin_phi > 0 else 0.0 * y1
+        dx0 = log_ratio * x1 + r1 * tangent
+        dist = 2.0 * np.hypot(log_ratio, phi)
+    else:
+        dx0 = x2 - x1
+        dist = float(np.sqrt(2 * dtheta * np.sum(np.abs(dx0) ** 2)))
+    # the velocity of the curve: h_theta = w dw on each edge, integrated from the first vertex
+    dh = dtheta * w1 * dx0
+    u0 = np.zeros((n, 2))
+    u0[1:] = np.cumsum(np.stack([dh.real, dh.imag], -1), axis=0)
+    u0 -= kern.centroid(u0, closed=False)
+    path = exact_planar_geodesic(c1, u0, t, closed=False, scale_invariant=scale_invariant)
+    target = c2 @ rotation.T
+    residual = float(np.abs(path.c[-1] - target).max() / np.abs(target).max()) if path.success else np.inf
+    ok = path.success and residual < 1e-8
+    return BoundaryGeodesic(dist if ok else np.nan, u0, path.t, path.c, rotation, residual,
+                            "converged" if ok else "not_converged",
+                            "closed form on the cone over the sphere" if ok else f"closed form failed: {path.message}",
+                            0, "exact")
+
+
+# ---------------------------------------------------------------- closed planar curves modulo rotations
+
+def _frames(c):
+    """The lift of a closed planar polygon as a Stiefel frame: ``(Y, r)`` with ``Y`` of shape (n, 2), ``Y^T Y = I``."""
+    n = len(c)
+    x = lift(c).view(float).reshape(n, 2)                    # (e, f) per edge
+    weights = 2 * np.pi / n
+    r = float(np.sqrt(weights * np.sum(x * x)))
+    return np.sqrt(2 * weights) * x / r, r
+
+
+def _oriented_grassmann_angles(M):
+    """Principal angles ``(theta1, theta2)`` between two oriented planes with ``M = Y1^T Y2`` (..., 2, 2)."""
+    sv = np.linalg.svd(M, compute_uv=False)
+    theta = np.arccos(np.clip(sv, -1.0, 1.0))
+    flip = np.linalg.det(M) < 0                               # orientations disagree: the second angle is pi - theta
+    theta[..., 1] = np.where(flip, np.pi - theta[..., 1], theta[..., 1])
+    return theta
+
+
+def _best_signs(m, search):
+    """Signs ``s`` (n,) minimising the oriented Grassmann distance of ``M = sum_i s_i m_i`` (m of shape (n, 2, 2))."""
+    n = len(m)
+
+    def cost(M):
+        return np.sum(_oriented_grassmann_angles(M) ** 2, axis=-1)
+
+    if search == "exhaustive" or (search == "auto" and n <= 16):
+        if n > 22:
+            raise ValueError(f"sign_search='exhaustive' needs n <= 22 edges (2^(n-1) patterns), got n = {n}")
+        patterns = 1.0 - 2.0 * ((np.arange(2 ** (n - 1))[:, None] >> np.arange(n - 1)) & 1)   # s_0 = +1
+        patterns = np.hstack([np.ones((len(patterns), 1)), patterns])
+        best = int(cost(np.einsum("pi,ijk->pjk", patterns, m)).argmin())
+        return patterns[best]
+    # local search: the best pattern for each rotation R of the second frame (s_i = sign tr(R^T m_i)),
+    # over the 2n arcs between the directions where some sign changes; then single flips.
+    a = m[:, 0, 0] + m[:, 1, 1]
+    b = m[:, 1, 0] - m[:, 0, 1]                                # tr(R(phi)^T m_i) = a cos phi + b sin phi
+    breaks = np.sort(np.mod(np.concatenate([np.arctan2(b, a) + np.pi / 2, np.arctan2(b, a) - np.pi / 2]), 2 * np.pi))
+    mids = 0.5 * (breaks + np.append(breaks[1:], breaks[0] + 2 * np.pi))
+    candidates = np.sign(np.cos(mids)[:, None] * a + np.sin(mids)[:, None] * b)
+    candidates[candidates == 0] = 1.0
+    s = candidates[int(cost(np.einsum("pi,ijk->pjk", candidates, m)).argmin())]
+    M = np.einsum("i,ijk->jk", s, m)
+    current = cost(M)
+    while True:                                               # single flips: O(1) per trial (rank-one update)
+        trials = cost(M[None] - 2 * s[:, None, None] * m)
+        i = int(trials.argmin())
+        if trials[i] >= current - 1e-15:
+            return s
+        M, current = M - 2 * s[i] * m[i], trials[i]
+        s = s.copy()
+        s[i] = -s[i]
+
+
+def _exact_closed_planar_modulo_rotations(c1, c2, t, search):
+    n = len(c1)
+    Y1, r1 = _frames(c1)
+    Y2, r2 = _frames(c2)
+    s = _best_signs(np.einsum("ij,ik->ijk", Y1, Y2), search)
+    Y2s = s[:, None] * Y2
+    U, sv, Vt = np.linalg.svd(Y1.T @ Y2s)
+    V = Vt.T
+    if np.linalg.det(U) * np.linalg.det(V) < 0:               # align the orientations: reverse the second pair
+        V[:, 1], sv[1] = -V[:, 1], -sv[1]
+    P1, P2 = Y1 @ U, Y2s @ V                                  # principal vectors
+    normal = P2 - sv * P1
+    sines = np.linalg.norm(normal, axis=0)
+    theta = np.arctan2(sines, sv)                             # accurate for small angles, unlike arccos
+    Q = normal / np.where(sines > 0, sines, 1.0)
+    log_ratio = float(np.log(r2 / r1))
+    dist = float(np.sqrt(4 * log_ratio**2 + 2 * np.sum(theta**2)))
+    # initial velocity of the lift: d/dt of r(t) Y(t) / sqrt(2 dtheta) with Y(t) = (P1 cos(theta t) + Q sin(theta t)) U^T
+    weights = 2 * np.pi / n
+    dY = (Q * theta) @ U.T
+    dx = (log_ratio * r1 * Y1 + r1 * dY) / np.sqrt(2 * weights)
+    w1 = lift(c1)
+    dw = dx[:, 0] + 1j * dx[:, 1]
+    dh = weights * w1 * dw                                    # h_theta = w dw on each edge
+    u0 = np.zeros((n, 2))
+    u0[1:] = np.cumsum(np.stack([dh.real, dh.imag], -1)[:-1], axis=0)
+    u0 -= u0.mean(axis=0)
+    path = exact_planar_geodesic(c1, u0, t)
+    if not path.success:
+        return BoundaryGeodesic(np.nan, u0, path.t, path.c, np.eye(2), np.inf, "edge_collapse",
+                                f"the geodesic of the oriented Grassmannian leaves the immersions: {path.message}",
+                                0, "exact")
+    R = _kabsch(path.c[-1], c2)                               # the rotation the quotient chose
+    residual = float(np.abs(path.c[-1] - c2 @ R.T).max() / np.abs(c2).max())
+    ok = residual < 1e-8
+    return BoundaryGeodesic(dist if ok else np.nan, u0, path.t, path.c, R, residual,
+                            "converged" if ok else "not_converged",
+                            f"closed form on the cone over the oriented Grassmannian (signs: {search} search)" if ok else
+                            f"the closed form does not reach the target (residual {residual:.1e})", 0, "exact")
+
+
+# ---------------------------------------------------------------- shooting, any d
+
+def _shooting(c1, c2, t, closed, scale_invariant, modulo_rotations, tol, max_iter, u_guess):
+    """Newton's method on the endpoint map, each step solved by GMRES with exact directional derivatives."""
+    n, d = c1.shape
+    nd = n * d
+    weights = kern.section_weights(n, closed)
+    gens = rotation_generators(d) if modulo_rotations else np.zeros((0, d, d))
+    k = len(gens)
+    R0 = _kabsch(c1, c2) if modulo_rotations else np.eye(d)
+    size = float(np.abs(c2).max())
+    # angular momentum of (c1, u): G(u, A_j c1) = <momentum(c1, A_j c1), u>, linear in u
+    ang_rows = np.array([momentum(c1, c1 @ A.T, closed=closed).ravel() for A in gens]).reshape(k, nd)
+
+    def generator(a):
+        return np.einsum("k,kij->ij", a, gens)
+
+    def target(a):
+        return c2 @ (expm(generator(a)) @ R0).T
+
+    def endpoint(u0):
+        res = shoot(c1, u0, [0.0, 1.0], closed=closed, scale_invariant=scale_invariant, rtol=1e-12, atol=1e-14,
+                    max_nfev=_MAX_NFEV)
+        return res.c[-1] if res.success else None
+
+    def residual(u0, a):
+        """End minus target (centred), plus the centroid of u0 (which the end ignores), and the angular momentum."""
+        end = endpoint(u0)
+        if end is None:
+            return None
+        F = end - target(a) + weights @ u0
+        return np.concatenate((F.ravel(), ang_rows @ u0.ravel())) / size
+
+    u0 = np.asarray(target(np.zeros(k)) - c1 if u_guess is None else u_guess, dtype=float).reshape(n, d)
+    a = np.zeros(k)
+    F = residual(u0, a)
+    if F is None:
+        u0 = 0.5 * u0
+        F = residual(u0, a)
+    iterations, krylov = 0, 0
+    while F is not None and np.abs(F).max() > tol and iterations < max_iter:
+        iterations += 1
+        uc = u0 - weights @ u0
+        A_now = generator(a)
+
+        def matvec(x, uc=uc, A_now=A_now):
+            nonlocal krylov
+            krylov += 1
+            v, b = x[:nd].reshape(n, d), x[nd:]
+            vc = v - weights @ v
+            _, dend = _tangent_endpoint(c1, uc, vc, closed, scale_invariant, 1e-9)
+            if dend is None:
+                dend = np.zeros_like(v)
+            dR = sum((bj * expm_frechet(A_now, G, compute_expm=False) for bj, G in zip(b, gens)), np.zeros((d, d)))
+            dF = dend - c2 @ (dR @ R0).T + weights @ v
+            return np.concatenate((dF.ravel(), ang_rows @ v.ravel())) / size
+
+        op = LinearOperator((nd + k, nd + k), matvec=matvec, dtype=float)
+        forcing = min(0.1, float(np.linalg.norm(F)))
+        # a budget of 80 directional derivatives per step: near a solution J is close to the identity
+        # (c(1) ~ c1 + u0) plus smoothing terms, and GMRES needs far fewer
+        step, info = gmres(op, -F, rtol=forcing, atol=0.0, restart=min(nd + k, 40), maxiter=2)
+        # damped: halve the step until the residual decreases (or give up)
+        norm = np.linalg.norm(F)
+        for damping in 0.5 ** np.arange(8):
+            trial_u, trial_a = u0 + damping * step[:nd].reshape(n, d), a + damping * step[nd:]
+            trial = residual(trial_u, trial_a)
+            if trial is not None and np.linalg.norm(trial) < (1 - 1e-4 * damping) * norm:
+                u0, a, F = trial_u, trial_a, trial
+                break
+        else:
+            break
+    u0 = u0 - weights @ u0
+    R = expm(generator(a)) @ R0
+    geo = shoot(c1, u0, t, closed=closed, scale_invariant=scale_invariant, rtol=1e-12, atol=1e-14)
+    goal = c2 @ R.T
+    if not geo.success:
+        return BoundaryGeodesic(np.nan, u0, geo.t, geo.c, R, np.inf,
+                                "edge_collapse" if geo.status == "edge_collapse" else "not_converged",
+                                geo.message, iterations, "shooting")
+    res = float(np.abs(geo.c[-1] - goal).max() / size)
+    ok = res <= tol
+    msg = (f"endpoint residual {res:.1e} after {iterations} Newton steps ({krylov} directional derivatives)" if ok else
+           f"Newton's method stopped with endpoint residual {res:.1e} > tol = {tol:g} after {iterations} steps: the "
+           "shapes may be too far apart for the straight-line start (pass u0), or no geodesic joins them inside the "
+           "immersions")
+    dist = float(np.sqrt(geo.energy[0])) if ok else np.nan
+    return BoundaryGeodesic(dist, u0, geo.t, geo.c, R, res, "converged" if ok else "not_converged", msg,
+                            iterations, "shooting")

@@ -1,0 +1,151 @@
+"""Geodesic distances between polygons: exp/log round trips, symmetry, the triangle inequality, the scaling law,
+the exact planar forms against the shooting method, modulo rotations, bad input."""
+
+import numpy as np
+import pytest
+from scipy.linalg import expm
+
+import curvelib as cl
+from curvelib.verification.dense import random_open_polygon, random_polygon
+
+
+def polygon(rng, n, d, closed):
+    return random_polygon(rng, n, d) if closed else random_open_polygon(rng, n, d)
+
+
+def rotation(rng, d):
+    A = rng.normal(size=(d, d))
+    return expm(A - A.T)
+
+
+@pytest.mark.parametrize("closed,d,scale_invariant", [(True, 2, True), (True, 3, True), (False, 3, True),
+                                                      (True, 3, False), (False, 2, True), (False, 2, False)])
+def test_log_inverts_exp(rng, closed, d, scale_invariant):
+    """Shoot from (c1, u), then solve the boundary value problem: the same u and the length of the geodesic."""
+    c1 = polygon(rng, 7, d, closed)
+    u = 0.3 * rng.normal(size=c1.shape)
+    u -= cl.centroid(u, closed=closed)
+    end = cl.shoot(c1, u, [0.0, 1.0], closed=closed, scale_invariant=scale_invariant)
+    res = cl.geodesic_between(c1, end.c[-1], closed=closed, scale_invariant=scale_invariant, method="shooting")
+    assert res.success, res.message
+    np.testing.assert_allclose(res.u0, u, atol=1e-8)
+    assert res.distance == pytest.approx(np.sqrt(end.energy[0]), rel=1e-9)
+    assert res.residual < 1e-10 and res.c.shape == (21, 7, d)
+    if d == 2 and not closed:      # the closed form finds the same geodesic
+        exact = cl.geodesic_between(c1, end.c[-1], closed=False, scale_invariant=scale_invariant)
+        assert exact.method == "exact" and exact.success
+        assert exact.distance == pytest.approx(res.distance, rel=1e-9)
+        np.testing.assert_allclose(exact.u0, u, atol=1e-8)
+
+
+@pytest.mark.parametrize("closed", [True, False])
+@pytest.mark.parametrize("d", [2, 3])
+def test_scaling_law(rng, closed, d):
+    """G is scale-invariant with d log(length)/dt = G(c, c_t): d(c, lambda c) = |log lambda|.
+
+    Without 1/length the metric l_c G makes it 2 sqrt(l_c) |sqrt(lambda) - 1| (a radial line of the flat cone).
+    """
+    c = polygon(rng, 6, d, closed)
+    for lam in (0.4, 2.5):
+        assert cl.distance(c, lam * c, closed=closed) == pytest.approx(abs(np.log(lam)), rel=1e-9)
+        length = cl.curve_length(c, closed=closed)
+        assert cl.distance(c, lam * c, closed=closed, scale_invariant=False) == pytest.approx(
+            2 * np.sqrt(length) * abs(np.sqrt(lam) - 1), rel=1e-9)
+
+
+def test_symmetry_and_triangle_inequality(rng):
+    # open planar curves, exactly: many random triples
+    for _ in range(40):
+        a, b, c = (random_open_polygon(rng, 6, 2) for _ in range(3))
+        ab, bc, ac = cl.distance(a, b, closed=False), cl.distance(b, c, closed=False), cl.distance(a, c, closed=False)
+        assert cl.distance(b, a, closed=False) == pytest.approx(ab, rel=1e-10)
+        assert ac <= ab + bc + 1e-12
+    # closed space curves, by shooting
+    a, b, c = (random_polygon(rng, 6, 3) for _ in range(3))
+    ab, bc, ac = cl.distance(a, b), cl.distance(b, c), cl.distance(a, c)
+    assert cl.distance(b, a) == pytest.approx(ab, rel=1e-8)
+    assert ac <= ab + bc
+
+
+@pytest.mark.parametrize("closed,d", [(True, 2), (True, 3), (False, 2), (False, 3)])
+def test_a_rotated_copy_is_at_distance_zero_modulo_rotations(rng, closed, d):
+    c1 = polygon(rng, 7, d, closed)
+    R = rotation(rng, d)
+    c2 = c1 @ R.T + 5.0
+    res = cl.geodesic_between(c1, c2, closed=closed, modulo_rotations=True)
+    assert res.success and res.distance < 1e-7
+    np.testing.assert_allclose(c2 @ res.rotation.T - cl.centroid(c2 @ res.rotation.T, closed=closed),
+                               c1 - cl.centroid(c1, closed=closed), atol=1e-8)
+    assert cl.distance(c1, c2, closed=closed) > 0.1          # without the quotient it is not
+
+
+@pytest.mark.parametrize("closed", [True, False])
+def test_exact_planar_modulo_rotations_matches_shooting(rng, closed):
+    """The oriented Grassmannian (closed) and the sphere (open) against Newton's method with the rotation unknown."""
+    c1 = polygon(rng, 8, 2, closed)
+    c2 = 1.2 * polygon(rng, 8, 2, closed) @ rotation(rng, 2).T
+    exact = cl.geodesic_between(c1, c2, closed=closed, modulo_rotations=True, method="exact")
+    shot = cl.geodesic_between(c1, c2, closed=closed, modulo_rotations=True, method="shooting", u0=exact.u0 * 0.95)
+    assert exact.success and shot.success
+    assert exact.distance == pytest.approx(shot.distance, rel=1e-8)
+    np.testing.assert_allclose(exact.rotation, shot.rotation, atol=1e-7)
+    # the optimum over rotations is horizontal: zero angular momentum (Remark 4.3)
+    assert abs(cl.angular_momentum(c1 - cl.centroid(c1, closed=closed), exact.u0, closed=closed)[0, 1]) < 1e-9
+
+
+def test_sign_patterns_matter_and_the_local_search_finds_the_best(rng):
+    """Each edge's lift has a sign of its own.  For closed curves the best pattern is a global choice: the local
+    search (rotation sweep and single flips) against all 2^(n-1) patterns on random 12-gons."""
+    agree, matters = 0, 0
+    for _ in range(20):
+        c1, c2 = random_polygon(rng, 12, 2), 1.3 * random_polygon(rng, 12, 2)
+        best = cl.geodesic_between(c1, c2, modulo_rotations=True, sign_search="exhaustive")
+        local = cl.geodesic_between(c1, c2, modulo_rotations=True, sign_search="local")
+        assert best.success and local.success
+        assert best.distance <= local.distance + 1e-12
+        agree += local.distance == pytest.approx(best.distance, rel=1e-12)
+        # the principal square root on every edge (no search) is worse in most pairs
+        Y1, _ = cl.distances._frames(c1 - c1.mean(axis=0))
+        Y2, _ = cl.distances._frames(c2 - c2.mean(axis=0))
+        principal = np.sum(cl.distances._oriented_grassmann_angles(Y1.T @ Y2) ** 2)
+        chosen = np.sum(cl.distances._oriented_grassmann_angles(
+            Y1.T @ (cl.distances._best_signs(np.einsum("ij,ik->ijk", Y1, Y2), "exhaustive")[:, None] * Y2)) ** 2)
+        matters += principal > chosen + 1e-9
+    assert agree == 20
+    assert matters >= 10
+
+
+def test_identical_polygons_have_distance_zero(rng):
+    c = random_polygon(rng, 6, 3)
+    res = cl.geodesic_between(c, c + [1.0, 2.0, 3.0])
+    assert res.status == "identical" and res.success and res.distance == 0.0
+    assert np.all(np.isfinite(res.c)) and np.allclose(res.u0, 0)
+
+
+def test_a_failed_solve_reports_itself(rng):
+    """Shapes too far apart for a few Newton steps: a status and a message, a nan distance, and distance() raises."""
+    c1 = random_polygon(rng, 8, 3)
+    c2 = random_polygon(rng, 8, 3)[::-1] * 3
+    res = cl.geodesic_between(c1, c2, max_iter=1)
+    assert res.status == "not_converged" and not res.success and np.isnan(res.distance)
+    assert "residual" in res.message
+    with pytest.raises(RuntimeError, match="no geodesic found"):
+        cl.distance(c1, c2, max_iter=1)
+
+
+@pytest.mark.parametrize("kwargs, exc, pattern", [
+    ({"c2": np.array([[1.0, 0], [0, 1], [-1, 0], [0, -1], [0.5, -0.5]])}, ValueError, "same shape"),
+    ({"c2": np.full((4, 2), np.nan)}, ValueError, "c2 must be finite"),
+    ({"c2": np.array([[0.0, 0], [0, 0], [1, 0], [1, 1]])}, ValueError, "c2 has a zero-length edge 0"),
+    ({"method": "exact"}, ValueError, "method='exact' needs planar polygons"),
+    ({"method": "newton"}, ValueError, "method must be"),
+    ({"scale_invariant": "yes"}, TypeError, "scale_invariant must be True or False"),
+    ({"modulo_rotations": 1}, TypeError, "modulo_rotations must be True or False"),
+    ({"samples": 1}, ValueError, "samples must be an integer >= 2"),
+    ({"sign_search": "greedy"}, ValueError, "sign_search must be"),
+])
+def test_bad_input(kwargs, exc, pattern):
+    args = {"c1": np.array([[1.0, 0], [0, 1], [-1, 0], [0, -1]]), "c2": np.array([[2.0, 0], [0, 1], [-1, 0], [0, -1]])}
+    args.update(kwargs)
+    with pytest.raises(exc, match=pattern):
+        cl.geodesic_between(args.pop("c1"), args.pop("c2"), **args)
