@@ -21,6 +21,10 @@ parts:
     chapters:
       - file: book/kernels
       - file: book/lddmm
+  - caption: Shape analysis (beyond the paper)
+    numbered: true
+    chapters:
+      - file: book/distances
   - caption: Verification
     numbered: true
     chapters:

@@ -48,7 +48,7 @@ from .planar import exact_planar_geodesic, lift
 from .rotations import rotation_generators
 from .unscaled import unscaled_acceleration
 
-__all__ = ["geodesic_between", "distance", "BoundaryGeodesic"]
+__all__ = ["geodesic_between", "distance", "BoundaryGeodesic", "distance_matrix", "classical_mds"]
 
 #: Budget of right-hand-side evaluations of one shot inside the Newton iteration: a trial step that
 #: would need more (a velocity far too large, a near-collapse) counts as a failed trial.
@@ -260,6 +260,45 @@ def distance(c1, c2, **options) -> float:
     if not res.success:
         raise RuntimeError(f"no geodesic found ({res.status}): {res.message}")
     return res.distance
+
+
+def distance_matrix(shapes, **options) -> np.ndarray:
+    """Pairwise distances ``D[i, j] = distance(shapes[i], shapes[j], **options)``, shape ``(m, m)``.
+
+    ``shapes`` is a sequence of ``m`` polygons of one shape ``(n, d)``.  Each unordered pair is solved
+    once (the distance is symmetric); a pair that cannot be solved raises ``RuntimeError`` naming it.
+    """
+    shapes = [np.asarray(s, dtype=float) for s in shapes]
+    m = len(shapes)
+    D = np.zeros((m, m))
+    for i in range(m):
+        for j in range(i + 1, m):
+            try:
+                D[i, j] = D[j, i] = distance(shapes[i], shapes[j], **options)
+            except RuntimeError as exc:
+                raise RuntimeError(f"shapes {i} and {j}: {exc}") from None
+    return D
+
+
+def classical_mds(D, dim: int = 2):
+    """Classical (Torgerson) multidimensional scaling of a distance matrix ``(m, m)``.
+
+    Returns ``(coordinates (m, dim), explained)``: the points whose Euclidean distances best match ``D``
+    in the sense of the doubly centred Gram matrix :math:`B = -\frac12 JD^{\circ 2}J`, and the fraction of
+    the positive eigenvalues of ``B`` that the ``dim`` largest carry (1 if ``D`` is Euclidean in ``dim``
+    dimensions; a geodesic distance on a curved space need not be Euclidean at all).
+    """
+    D = np.asarray(D, dtype=float)
+    if D.ndim != 2 or D.shape[0] != D.shape[1] or not np.allclose(D, D.T) or np.any(np.diag(D) != 0):
+        raise ValueError("D must be a symmetric square matrix with a zero diagonal")
+    m = len(D)
+    J = np.eye(m) - 1.0 / m
+    vals, vecs = np.linalg.eigh(-0.5 * J @ (D**2) @ J)
+    order = np.argsort(vals)[::-1]
+    vals, vecs = vals[order], vecs[:, order]
+    top = np.clip(vals[:dim], 0, None)
+    positive = vals[vals > 0].sum()
+    return vecs[:, :dim] * np.sqrt(top), float(top.sum() / positive) if positive > 0 else 1.0
 
 
 # ---------------------------------------------------------------- open planar curves, exactly

@@ -19,7 +19,7 @@ from matplotlib import animation
 from matplotlib.figure import Figure
 
 __all__ = ["jshtml", "axis_limits", "plot_polygon", "update_polygon", "plot_snapshots", "compare_snapshots", "plot_momenta",
-           "animate", "path_arrays", "plot_convergence"]
+           "animate", "path_arrays", "plot_convergence", "plot_embedding"]
 
 
 def path_arrays(path):
@@ -196,6 +196,30 @@ def compare_snapshots(paths, times, labels, *, panel_size=1.9, colors=None, clos
                 ax.set_title(f"t = {t[i]:.2f}", fontsize=9)
         axes[row, 0].set_ylabel(label, fontsize=9)
     return fig
+
+
+def plot_embedding(coords, shapes, ax=None, *, labels=None, glyph=0.09, colors=None):
+    """Shapes drawn as small glyphs at 2-d coordinates (e.g. :func:`curvelib.distances.classical_mds`).
+
+    ``coords`` has shape ``(m, 2)``; ``shapes`` are ``m`` planar polygons, each centred and scaled so
+    that its radius is ``glyph`` times the spread of the coordinates.  Returns the axes.
+    """
+    ax = _new_axes(ax)
+    coords = np.asarray(coords, dtype=float)
+    spread = max(float(np.ptp(coords, axis=0).max()), 1e-12)
+    colors = colors or [f"C{i % 10}" for i in range(len(shapes))]
+    for k, (p, shape) in enumerate(zip(coords, shapes)):
+        shape = np.asarray(shape, dtype=float)[:, :2]
+        shape = shape - shape.mean(axis=0)
+        shape = shape * (glyph * spread / np.abs(shape).max())
+        ax.fill(*(_closed(shape) + p).T, color=colors[k], alpha=0.25, lw=0)
+        ax.plot(*(_closed(shape) + p).T, color=colors[k], lw=1.2)
+        if labels is not None:
+            ax.text(p[0], p[1] - 1.2 * glyph * spread, labels[k], ha="center", va="top", fontsize=8)
+    pad = 0.2 * spread
+    lo, hi = coords.min(axis=0) - pad, coords.max(axis=0) + pad
+    ax.set(xlim=(lo[0], hi[0]), ylim=(lo[1], hi[1]), aspect="equal")
+    return ax
 
 
 def plot_momenta(c, alpha, ax=None, *, color="C3", scale=None, polygon_color="0.6", closed=True):

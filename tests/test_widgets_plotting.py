@@ -133,7 +133,9 @@ def test_open_polygons_are_drawn_open():
     fig = compare_snapshots([g, (g.t, g.c)], [0, 0.5], ["open", "as closed"])
     assert len(fig.axes[0].lines[0].get_xydata()) == 4 and len(fig.axes[2].lines[0].get_xydata()) == 5
     anim = animate([g], frames=3)
+    anim._func(2)
     assert len(anim._curvelib_figure.axes[0].lines[0].get_xydata()) == 4
+    assert "anim-icon" in jshtml(anim)
     ex = GeodesicExplorer(c, g.u[0], closed=False, n_times=11, t_max=0.5, subdivisions=(1, 2))
     assert [label for label, _ in ex.points.options] == ["4", "7"]
     ex.points.value = 2
