@@ -135,6 +135,60 @@ def bench_rotations(n=2000):
           f"{1e3 * t_dense:.1f} ms (ratio {t_dense / t_fast_m:.0f}x)")
 
 
+def naive_shooting_distance(c1, c2, tol=1e-10, max_iter=25):
+    """The naive boundary value solver: Newton with a dense forward-difference Jacobian (n d + 1 shots per step)."""
+    n, d = c1.shape
+    c1, c2 = c1 - c1.mean(0), c2 - c2.mean(0)
+    size = np.abs(c2).max()
+
+    def F(u):
+        return (cl.shoot(c1, u.reshape(n, d), [0.0, 1.0], rtol=1e-12, atol=1e-14).c[-1] - c2).ravel() / size
+
+    u = (c2 - c1).ravel()
+    r = F(u)
+    for _ in range(max_iter):
+        if np.abs(r).max() <= tol:
+            break
+        eps = 1e-7 * max(np.abs(u).max(), 1.0)
+        J = np.column_stack([(F(u + eps * e) - r) / eps for e in np.eye(n * d)])
+        u = u + np.linalg.lstsq(J, -r, rcond=None)[0]
+        r = F(u)
+    return float(np.sqrt(cl.metric(c1, u.reshape(n, d), u.reshape(n, d))))
+
+
+def bench_distances(n=256):
+    print("\n## geodesic distances (curvelib.distances)")
+    th = 2 * np.pi * np.arange(n) / n
+    c1 = np.stack([np.cos(th) + 0.3 * np.cos(3 * th), np.sin(th) + 0.2 * np.sin(2 * th), 0.3 * np.sin(3 * th)], 1)
+    c2 = np.stack([1.2 * np.cos(th), 0.9 * np.sin(th) + 0.2 * np.cos(2 * th), 0.1 * np.cos(2 * th)], 1)
+    t0 = time.perf_counter()
+    res = cl.geodesic_between(c1, c2)
+    t_newton = time.perf_counter() - t0
+    print(f"d = 3, n = {n}: Newton-GMRES with exact directional derivatives {t_newton:.2f} s ({res.iterations} steps, "
+          f"{res.message.split('(')[-1].rstrip(')')}), distance {res.distance:.10f}")
+    m = 32
+    t0 = time.perf_counter()
+    small = cl.geodesic_between(c1[::n // m], c2[::n // m])
+    t_small = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    naive = naive_shooting_distance(c1[::n // m], c2[::n // m])
+    t_naive = time.perf_counter() - t0
+    print(f"d = 3, n = {m}: Newton-GMRES {t_small:.3f} s, naive Newton with a finite-difference Jacobian "
+          f"({3 * m + 1} shots per step) {t_naive:.2f} s: ratio {t_naive / t_small:.0f}x; distances agree to "
+          f"{abs(naive - small.distance) / small.distance:.1e}")
+    p1 = np.stack([np.cos(th) + 0.3 * np.cos(3 * th), np.sin(th) + 0.2 * np.sin(2 * th)], 1)
+    p2 = np.stack([1.2 * np.cos(th), 0.9 * np.sin(th) + 0.2 * np.cos(2 * th)], 1)
+    t_open = median_time(lambda: cl.geodesic_between(np.vstack([p1, p1[:1]]), np.vstack([p2, p2[:1]]), closed=False), repeat=5)
+    t_closed = median_time(lambda: cl.geodesic_between(p1, p2, modulo_rotations=True), repeat=5)
+    t0 = time.perf_counter()
+    shot = cl.geodesic_between(p1, p2, modulo_rotations=True, method="shooting")
+    t_shot = time.perf_counter() - t0
+    exact = cl.geodesic_between(p1, p2, modulo_rotations=True)
+    print(f"d = 2, n = {n}: exact open {1e3 * t_open:.1f} ms; exact closed modulo rotations (local sign search) "
+          f"{1e3 * t_closed:.1f} ms; the shooting method for the latter {t_shot:.2f} s (ratio {t_shot / t_closed:.0f}x), "
+          f"agreeing to {abs(shot.distance - exact.distance) / exact.distance:.1e}")
+
+
 def measure_bandwidth(n=2 * 10**7):
     a = np.ones(n)
     b = np.empty(n)
@@ -225,6 +279,7 @@ def main():
     bench_rotations()
     bench_shoot(10**4 if args.quick else 10**5)
     bench_planar(10**3 if args.quick else 10**4)
+    bench_distances(64 if args.quick else 256)
     bench_widget()
 
 

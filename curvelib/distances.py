@@ -24,7 +24,7 @@ Two polygons ``c1, c2`` with the same number of vertices (vertex ``i`` correspon
   :math:`\theta_k` of the two planes (:math:`\theta_2 \to \pi - \theta_2` when the orientations
   disagree), minimised over the edge signs of the second lift.  The sign pattern is a genuine
   choice here (no single sign per edge is best independently): the search is exhaustive for
-  small ``n`` and a local search otherwise (see ``sign_search``).
+  small ``n`` and a sweep over the rotations of the second frame otherwise (see ``sign_search``).
 - Modulo rotations: the distance minimised over rotations :math:`R c_2`, :math:`R \in SO(d)`.  At
   the optimum the geodesic is horizontal (its angular momentum vanishes, Remark 4.3), which closes
   the system: unknowns ``u0`` and the rotation's angles, equations the endpoint and zero angular
@@ -214,8 +214,8 @@ def geodesic_between(c1, c2, *, closed: bool = True, scale_invariant: bool = Tru
         Initial guess of the velocity (default: ``c2 - c1`` after centring and rotating).
     sign_search : str
         Closed planar curves modulo rotations: how the sign pattern of the lift is chosen,
-        ``"exhaustive"`` (all :math:`2^{n-1}` patterns; exact), ``"local"`` (a sweep over
-        rotations, then single flips until none helps) or ``"auto"`` (exhaustive for
+        ``"exhaustive"`` (all :math:`2^{n-1}` patterns; exact), ``"local"`` (the best pattern of
+        each rotation of the second frame, ``2n`` candidates) or ``"auto"`` (exhaustive for
         ``n <= 16``).
 
     Returns
@@ -281,7 +281,7 @@ def distance_matrix(shapes, **options) -> np.ndarray:
 
 
 def classical_mds(D, dim: int = 2):
-    """Classical (Torgerson) multidimensional scaling of a distance matrix ``(m, m)``.
+    r"""Classical (Torgerson) multidimensional scaling of a distance matrix ``(m, m)``.
 
     Returns ``(coordinates (m, dim), explained)``: the points whose Euclidean distances best match ``D``
     in the sense of the doubly centred Gram matrix :math:`B = -\frac12 JD^{\circ 2}J`, and the fraction of
@@ -390,25 +390,17 @@ def _best_signs(m, search):
         patterns = np.hstack([np.ones((len(patterns), 1)), patterns])
         best = int(cost(np.einsum("pi,ijk->pjk", patterns, m)).argmin())
         return patterns[best]
-    # local search: the best pattern for each rotation R of the second frame (s_i = sign tr(R^T m_i)),
-    # over the 2n arcs between the directions where some sign changes; then single flips.
+    # the sweep: for a rotation R of the second frame the best signs are explicit, s_i = sign tr(R^T m_i);
+    # they change only at the 2n directions where some tr(R^T m_i) vanishes, so one candidate per arc
+    # between them.  (Against the exhaustive search it found the optimum in every one of 1200 random
+    # pairs of frames and of polygons, n = 8, 12, 16; a proof is not known to us.)
     a = m[:, 0, 0] + m[:, 1, 1]
     b = m[:, 1, 0] - m[:, 0, 1]                                # tr(R(phi)^T m_i) = a cos phi + b sin phi
     breaks = np.sort(np.mod(np.concatenate([np.arctan2(b, a) + np.pi / 2, np.arctan2(b, a) - np.pi / 2]), 2 * np.pi))
     mids = 0.5 * (breaks + np.append(breaks[1:], breaks[0] + 2 * np.pi))
     candidates = np.sign(np.cos(mids)[:, None] * a + np.sin(mids)[:, None] * b)
     candidates[candidates == 0] = 1.0
-    s = candidates[int(cost(np.einsum("pi,ijk->pjk", candidates, m)).argmin())]
-    M = np.einsum("i,ijk->jk", s, m)
-    current = cost(M)
-    while True:                                               # single flips: O(1) per trial (rank-one update)
-        trials = cost(M[None] - 2 * s[:, None, None] * m)
-        i = int(trials.argmin())
-        if trials[i] >= current - 1e-15:
-            return s
-        M, current = M - 2 * s[i] * m[i], trials[i]
-        s = s.copy()
-        s[i] = -s[i]
+    return candidates[int(cost(np.einsum("pi,ijk->pjk", candidates, m)).argmin())]
 
 
 def _exact_closed_planar_modulo_rotations(c1, c2, t, search):

@@ -115,6 +115,19 @@ def test_sign_patterns_matter_and_the_local_search_finds_the_best(rng):
     assert matters >= 10
 
 
+def test_the_sign_of_each_edge_is_chosen_for_open_curves():
+    """An edge pointing just above and just below the negative real axis: the principal square roots of the two
+    lifts are nearly opposite (+i and -i); with the right sign the distance is small and matches the shooting method."""
+    c1 = np.array([[0.0, 0.0], [-1.0, 0.05], [-2.0, 0.0], [-2.5, 1.0]])
+    c2 = np.array([[0.0, 0.0], [-1.0, -0.05], [-2.0, 0.0], [-2.5, 1.0]])
+    w1, w2 = cl.planar.lift(c1, closed=False), cl.planar.lift(c2, closed=False)
+    assert np.real(np.conj(w1[0]) * w2[0]) < -0.9 * abs(w1[0]) * abs(w2[0])      # principal roots disagree
+    exact = cl.geodesic_between(c1, c2, closed=False)
+    shot = cl.geodesic_between(c1, c2, closed=False, method="shooting")
+    assert exact.success and shot.success and exact.distance < 0.1
+    assert exact.distance == pytest.approx(shot.distance, rel=1e-9)
+
+
 def test_identical_polygons_have_distance_zero(rng):
     c = random_polygon(rng, 6, 3)
     res = cl.geodesic_between(c, c + [1.0, 2.0, 3.0])
