@@ -7,24 +7,7 @@ import pytest
 from support import dense_momentum_matrix, random_polygon, time_derivative
 
 import curvelib as cl
-
-
-def euler_lagrange_acceleration(c, u, eps=1e-6):
-    """Acceleration from the discrete energy E = G_c(u, u)/2 by central finite differences.
-
-    d/dt (G_c u) = dE/dc  =>  G_c c_tt = dE/dc - (D_c G_c [u]) u, solved on P^1_0 with the
-    Moore-Penrose pseudo-inverse of the dense momentum matrix.
-    """
-    n, d = c.shape
-    grad = np.zeros_like(c)
-    for i in range(n):
-        for k in range(d):
-            step = np.zeros_like(c)
-            step[i, k] = eps
-            grad[i, k] = (cl.metric(c + step, u, u) - cl.metric(c - step, u, u)) / (4 * eps)
-    dG_u = (cl.momentum(c + eps * u, u) - cl.momentum(c - eps * u, u)) / (2 * eps)
-    rhs = grad - dG_u
-    return np.linalg.pinv(dense_momentum_matrix(c)) @ rhs
+from curvelib.verification.dense import euler_lagrange_acceleration
 
 
 @pytest.mark.parametrize("n,d", [(3, 2), (6, 2), (5, 3), (10, 3)])

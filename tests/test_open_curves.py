@@ -9,6 +9,7 @@ from curvelib.verification.dense import (
     bordered_extended_cometric,
     dense_momentum_matrix,
     euler_lagrange_acceleration,
+    position_gradient,
     random_open_polygon,
     trapezoid_weights,
 )
@@ -87,12 +88,7 @@ def test_open_unscaled_acceleration_is_euler_lagrange(rng):
     c = random_open_polygon(rng, 6, 2)
     u = centred(rng.normal(size=c.shape))
     eps = 1e-6
-    grad = np.zeros_like(c)
-    for idx in np.ndindex(*c.shape):
-        step = np.zeros_like(c)
-        step[idx] = eps
-        grad[idx] = (cl.unscaled.unscaled_metric(c + step, u, u, closed=False)
-                     - cl.unscaled.unscaled_metric(c - step, u, u, closed=False)) / (4 * eps)
+    grad = position_gradient(lambda x: 0.5 * cl.unscaled.unscaled_metric(x, u, u, closed=False), c, eps)
 
     def M(x):
         return cl.curve_length(x, closed=False) * dense_momentum_matrix(x, closed=False)

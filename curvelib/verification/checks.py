@@ -196,14 +196,7 @@ def check_appendix_b():
 def check_geodesic_equation():
     def deviations(rng, c):
         u = pi_1(rng.normal(size=c.shape))
-        eps = 1e-6
-        grad = np.zeros_like(c)
-        for idx in np.ndindex(*c.shape):
-            e = np.zeros_like(c)
-            e[idx] = eps
-            grad[idx] = (metric(c + e, u, u) - metric(c - e, u, u)) / (4 * eps)
-        dG = (momentum(c + eps * u, u) - momentum(c - eps * u, u)) / (2 * eps)
-        return (_rel(geodesic_acceleration(c, u), np.linalg.pinv(dense_momentum_matrix(c)) @ (grad - dG)),)
+        return (_rel(geodesic_acceleration(c, u), euler_lagrange_acceleration(c, u)),)
 
     dev = _largest_deviation(deviations, 5)
     return Check(dev, "Theorem 4.8 against the Euler-Lagrange equation by finite differences (d = 2, 3)",
@@ -590,13 +583,17 @@ def open_geodesic_deviations(samples=5, seed=22):
     return {k: float(v) for k, v in out.items()}
 
 
+def _largest_of(devs, what, tol):
+    """A check whose figure is the largest of several named deviations (kept in ``details``)."""
+    dev = max(devs.values())
+    return Check(dev, what, _verdict(dev, tol), details=devs)
+
+
 def check_open_totally_geodesic():
     """Remark 4.4: open polygons are totally geodesic; the closed form over the sphere and the flat lift agree."""
-    devs = open_geodesic_deviations()
-    dev = max(devs.values())
-    return Check(dev, "open polygons: geodesic of subdivided data vs subdivided geodesic, vs the closed form of the "
-                      "basic mapping (cone over a sphere; flat without 1/length), vs Hamilton's equations",
-                 _verdict(dev, 1e-8), details=devs)
+    return _largest_of(open_geodesic_deviations(), "open polygons: geodesic of subdivided data vs subdivided geodesic, "
+                       "vs the closed form of the basic mapping (cone over a sphere; flat without 1/length), vs "
+                       "Hamilton's equations", 1e-8)
 
 
 def rotation_deviations(seed=23):
@@ -628,11 +625,9 @@ def rotation_deviations(seed=23):
 
 def check_rotations():
     """Remark 4.3: polygons are totally geodesic modulo rotations."""
-    devs = rotation_deviations()
-    dev = max(devs.values())
-    return Check(dev, "horizontal projection vs dense linear algebra and vs subdivision; horizontal geodesic of "
-                      "subdivided data vs the subdivided one; its angular momentum (closed and open, d = 2, 3)",
-                 _verdict(dev, 1e-8), details=devs)
+    return _largest_of(rotation_deviations(), "horizontal projection vs dense linear algebra and vs subdivision; "
+                       "horizontal geodesic of subdivided data vs the subdivided one; its angular momentum (closed "
+                       "and open, d = 2, 3)", 1e-8)
 
 
 #: The checks by name, as the ledger's data (``book/ledger.yml``) refers to them.

@@ -16,7 +16,8 @@ from ..operators import edge_lengths, tail_sums
 
 __all__ = ["random_polygon", "random_open_polygon", "difference_matrix", "dense_d_s", "dense_momentum_matrix",
            "dense_cometric_weights", "lstsq_inverse", "mass_matrix", "hamiltonian_hessian", "penrose_residuals",
-           "extended_cometric_steps", "trapezoid_weights", "bordered_extended_cometric", "euler_lagrange_acceleration",
+           "extended_cometric_steps", "trapezoid_weights", "bordered_extended_cometric", "position_gradient",
+           "euler_lagrange_acceleration",
            "dense_horizontal_projection"]
 
 
@@ -87,6 +88,16 @@ def bordered_extended_cometric(c, closed=True):
     return np.linalg.inv(B)[:n, :n]
 
 
+def position_gradient(energy, c, eps=1e-6):
+    """Central differences of a scalar function ``energy(c)`` in every coordinate of ``c`` (shape of ``c``)."""
+    grad = np.zeros_like(c)
+    for idx in np.ndindex(*c.shape):
+        step = np.zeros_like(c)
+        step[idx] = eps
+        grad[idx] = (energy(c + step) - energy(c - step)) / (2 * eps)
+    return grad
+
+
 def euler_lagrange_acceleration(c, u, closed=True, eps=1e-6):
     """Acceleration from the discrete energy E = G_c(u, u)/2 by central finite differences.
 
@@ -95,11 +106,7 @@ def euler_lagrange_acceleration(c, u, closed=True, eps=1e-6):
     """
     from ..metric import metric, momentum
 
-    grad = np.zeros_like(c)
-    for idx in np.ndindex(*c.shape):
-        step = np.zeros_like(c)
-        step[idx] = eps
-        grad[idx] = (metric(c + step, u, u, closed=closed) - metric(c - step, u, u, closed=closed)) / (4 * eps)
+    grad = position_gradient(lambda x: 0.5 * metric(x, u, u, closed=closed), c, eps)
     dM_u = (momentum(c + eps * u, u, closed=closed) - momentum(c - eps * u, u, closed=closed)) / (2 * eps)
     acc = np.linalg.pinv(dense_momentum_matrix(c, closed)) @ (grad - dM_u)
     w = np.full(len(c), 1.0 / len(c)) if closed else trapezoid_weights(len(c))
