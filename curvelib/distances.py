@@ -6,11 +6,12 @@ Two polygons ``c1, c2`` with the same number of vertices (vertex ``i`` correspon
 :math:`\sqrt{G_{c}(c_t, c_t)}` (constant along it) is the distance it realises.
 
 - Any ``d`` (:func:`geodesic_between`, ``method="shooting"``): find the initial velocity ``u0``
-  with ``shoot(c1, u0, [0, 1]).c[-1] = c2`` by Levenberg-Marquardt
-  (:func:`scipy.optimize.least_squares`) with the exact Jacobian of the endpoint map from the
-  variational equations :math:`\dot\Phi = Df(y)\Phi` of the geodesic equation, whose right-hand
-  side :math:`Df(y)\Phi` is evaluated by complex-step differentiation (exact to round-off, all
-  ``n d`` directions in one vectorised call).  Started from the straight line ``c2 - c1``.  The
+  with ``shoot(c1, u0, [0, 1]).c[-1] = c2`` by Newton's method, each step solved by GMRES
+  (:func:`scipy.sparse.linalg.gmres`) whose products are exact directional derivatives of the
+  endpoint map: the variational equation :math:`\dot p = Df(y)\,p` of the geodesic equation,
+  integrated alongside it, with :math:`Df(y)\,p` by a complex step through the same kernel of
+  Theorem 4.8 that :func:`curvelib.shoot` uses (exact to round-off, O(n) per product).  Damped by
+  halving the step until the residual decreases; started from the straight line ``c2 - c1``.  The
   result says whether it converged; a distance is never returned from a failed solve.
 - Open planar curves (``method="exact"``, Remark 4.4 and Section 7): the lift of an open curve is
   unconstrained, a cone over a sphere for :math:`G` and a flat space without :math:`1/\ell_c`, so
@@ -42,7 +43,7 @@ from scipy.sparse.linalg import LinearOperator, gmres
 from . import _kernels as kern
 from ._integrate import integrate
 from ._validation import as_polygon, check_bool, check_closed
-from .geodesic import shoot
+from .geodesic import AccelerationKernel, shoot
 from .metric import momentum
 from .planar import exact_planar_geodesic, lift
 from .rotations import rotation_generators
@@ -101,34 +102,7 @@ class BoundaryGeodesic:
         return self.status in ("converged", "identical")
 
 
-# ---------------------------------------------------------------- the batched acceleration
-
-def _acceleration_batch(c, u, closed):
-    """Theorem 4.8 on arrays ``(..., n, d)``, real or complex (for complex-step derivatives).
-
-    The same formula as :class:`curvelib.geodesic.AccelerationKernel`, written with plain array
-    operations along the last two axes so that a batch of perturbed states is one call and
-    ``sqrt`` of a complex squared length stays analytic (no ``abs``).
-    """
-    if closed:
-        e, du = np.roll(c, -1, axis=-2) - c, np.roll(u, -1, axis=-2) - u
-    else:
-        e, du = np.diff(c, axis=-2), np.diff(u, axis=-2)
-    ell2 = np.einsum("...k,...k->...", e, e)
-    ell = np.sqrt(ell2)
-    length = ell.sum(axis=-1)
-    ed, dd = np.einsum("...k,...k->...", e, du), np.einsum("...k,...k->...", du, du)
-    g_cu = (ed / ell).sum(axis=-1) / length
-    g_uu = (dd / ell).sum(axis=-1) / length
-    m = (ed / ell2)[..., None] * du - 0.5 * (dd / ell2)[..., None] * e
-    if closed:
-        m = m - ell[..., None] * (m.sum(axis=-2) / length[..., None])[..., None, :]
-    n = c.shape[-2]
-    h = np.zeros(c.shape, dtype=np.result_type(c, u))
-    h[..., 1:, :] = np.cumsum(m[..., :n - 1, :], axis=-2)
-    h = h - np.einsum("i,...ik->...k", kern.section_weights(n, closed), h)[..., None, :]
-    return g_cu[..., None, None] * u - 0.5 * g_uu[..., None, None] * c + h
-
+# ---------------------------------------------------------------- the endpoint map and its derivative
 
 def _tangent_endpoint(c1, u0, v, closed, scale_invariant, rtol):
     r"""``(c(1), D c(1)[v])``: the endpoint of the geodesic from ``(c1, u0)`` and its derivative along ``v``.
@@ -141,8 +115,10 @@ def _tangent_endpoint(c1, u0, v, closed, scale_invariant, rtol):
     nd = n * d
     step = 1e-30
     if scale_invariant:
+        kernel = AccelerationKernel(d, n, closed, dtype=complex)
+
         def acc(c, u):
-            return _acceleration_batch(c, u, closed)
+            return kernel(np.ascontiguousarray(c.T), np.ascontiguousarray(u.T))[0].T
     else:
         def acc(c, u):
             return unscaled_acceleration(c, u, closed)[0]

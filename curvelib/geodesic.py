@@ -41,7 +41,9 @@ class AccelerationKernel:
     ``kernel(c, u)`` takes *coordinate-major*, mean-zero, validated arrays ``c, u`` of shape
     ``(d, n)`` (the transposes of the usual ``(n, d)`` arrays; no checks are made) and returns
     ``(acceleration, ell)``: views of its buffers of shape ``(d, n)`` and ``(n,)``, valid until
-    the next call.  :func:`geodesic_acceleration` is the validated public form.
+    the next call.  :func:`geodesic_acceleration` is the validated public form.  ``closed=False``
+    for open polygons (Remark 4.4); ``dtype=complex`` for complex-step derivatives (every
+    operation, the square root of the squared edge lengths included, is analytic).
 
     Examples
     --------
@@ -54,13 +56,13 @@ class AccelerationKernel:
     True
     """
 
-    def __init__(self, d: int, n: int, closed: bool = True):
+    def __init__(self, d: int, n: int, closed: bool = True, dtype=float):
         ne = n if closed else n - 1             # number of edges
         self.closed, self.n, self.ne = closed, n, ne
-        self.e, self.du = (np.empty((d, ne)) for _ in range(2))
-        self.acc = np.empty((d, n))
-        self.ell, self.ed, self.dd, self.m, self.tmp, self.inv = (np.empty(ne) for _ in range(6))
-        self.tv = np.empty(n)
+        self.e, self.du = (np.empty((d, ne), dtype) for _ in range(2))
+        self.acc = np.empty((d, n), dtype)
+        self.ell, self.ed, self.dd, self.m, self.tmp, self.inv = (np.empty(ne, dtype) for _ in range(6))
+        self.tv = np.empty(n, dtype)
         self.weights = kern.section_weights(n, closed)
 
     def __call__(self, c: np.ndarray, u: np.ndarray):
