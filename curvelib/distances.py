@@ -199,6 +199,20 @@ def geodesic_between(c1, c2, *, closed: bool = True, scale_invariant: bool = Tru
     BoundaryGeodesic
         Check ``status`` (or ``success``): a failed solve reports ``"not_converged"`` or
         ``"edge_collapse"`` with ``distance = nan``, never a wrong number.
+
+    Examples
+    --------
+    :math:`G` is scale-invariant with :math:`\frac{d}{dt}\log\ell_c = G_c(c, c_t)`, so a curve and its
+    double are :math:`\log 2` apart; modulo rotations a turned copy is at distance 0:
+
+    >>> import numpy as np
+    >>> import curvelib as cl
+    >>> c = np.array([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.2], [0.1, -1.0]])
+    >>> bool(np.isclose(cl.distance(c, 2 * c), np.log(2), rtol=1e-10))
+    True
+    >>> res = cl.geodesic_between(c, c @ [[0.0, 1.0], [-1.0, 0.0]], modulo_rotations=True)
+    >>> res.status, res.method, bool(res.distance < 1e-12)
+    ('converged', 'exact', True)
     """
     closed, c1, c2 = _validated_pair(c1, c2, closed)
     scale_invariant = check_bool(scale_invariant, "scale_invariant")

@@ -26,5 +26,6 @@ def test_the_main_functions_have_examples():
                   if t.examples}
     expected = {"metric", "momentum", "cometric", "extended_cometric", "velocity", "edge_lengths", "d_s_inverse",
                 "geodesic_acceleration", "AccelerationKernel", "shoot", "shoot_hamiltonian", "exact_planar_geodesic",
-                "winding_number", "subdivide", "gaussian_kernel", "smooth_geodesic_acceleration"}
+                "winding_number", "subdivide", "gaussian_kernel", "smooth_geodesic_acceleration", "centroid",
+                "horizontal_projection", "geodesic_between"}
     assert expected <= documented, f"missing examples: {sorted(expected - documented)}"
