@@ -44,12 +44,13 @@ from . import _kernels as kern
 from ._integrate import integrate
 from ._validation import as_polygon, check_bool, check_closed
 from .geodesic import AccelerationKernel, shoot
-from .metric import momentum
-from .planar import exact_planar_geodesic, lift
+from .metric import metric, momentum
+from .planar import exact_planar_geodesic, lift, velocity_from_lift
 from .rotations import rotation_generators
 from .unscaled import unscaled_acceleration
 
-__all__ = ["geodesic_between", "distance", "BoundaryGeodesic", "distance_matrix", "classical_mds"]
+__all__ = ["geodesic_between", "distance", "BoundaryGeodesic", "distance_matrix", "classical_mds", "grassmann_distance",
+           "path_length"]
 
 #: Budget of right-hand-side evaluations of one shot inside the Newton iteration: a trial step that
 #: would need more (a velocity far too large, a near-collapse) counts as a failed trial.
@@ -270,6 +271,19 @@ def distance_matrix(shapes, **options) -> np.ndarray:
     return D
 
 
+def path_length(t, c, *, closed: bool = True) -> float:
+    r"""The :math:`G`-length :math:`\int\sqrt{G_c(c_t, c_t)}\,dt` of a sampled path of polygons.
+
+    ``t`` (T,) and ``c`` (T, n, d): velocities by second-order differences (``numpy.gradient``), the
+    integral by the trapezoid rule, so the result is accurate to :math:`O(\Delta t^2)`.  For a
+    geodesic it is the distance; for any other path joining the same ends it is larger.
+    """
+    t, c = np.asarray(t, dtype=float), np.asarray(c, dtype=float)
+    velocity = np.gradient(c, t, axis=0)
+    speed = [np.sqrt(metric(ci, vi, vi, closed=closed)) for ci, vi in zip(c, velocity)]
+    return float(np.trapezoid(speed, t))
+
+
 def classical_mds(D, dim: int = 2):
     r"""Classical (Torgerson) multidimensional scaling of a distance matrix ``(m, m)``.
 
@@ -291,7 +305,24 @@ def classical_mds(D, dim: int = 2):
     return vecs[:, :dim] * np.sqrt(top), float(top.sum() / positive) if positive > 0 else 1.0
 
 
-# ---------------------------------------------------------------- open planar curves, exactly
+# ---------------------------------------------------------------- planar curves, exactly
+
+def _sweep_signs(z):
+    """Sign patterns ``(2m, m)`` that are best for some direction: ``s_i = sign Re(conj(v) z_i)``, one per arc of ``v``.
+
+    ``z`` holds ``m`` complex numbers.  For a direction ``v`` on the unit circle the signs that
+    maximise ``Re(conj(v) sum_i s_i z_i)`` are explicit, and they change only where ``v`` is
+    perpendicular to some ``z_i``: one candidate per arc between those ``2m`` directions.
+    """
+    angles = np.angle(z)
+    cuts = np.sort(np.mod(np.concatenate([angles + np.pi / 2, angles - np.pi / 2]), 2 * np.pi))
+    mids = 0.5 * (cuts + np.append(cuts[1:], cuts[0] + 2 * np.pi))
+    signs = np.sign(np.real(np.exp(-1j * mids)[:, None] * z[None, :]))
+    signs[signs == 0] = 1.0
+    return signs
+
+
+# open curves
 
 def _exact_open_planar(c1, c2, t, scale_invariant, modulo_rotations):
     n = len(c1)
@@ -300,12 +331,8 @@ def _exact_open_planar(c1, c2, t, scale_invariant, modulo_rotations):
     z = np.conj(w1) * w2 * dtheta                 # <x1_i, x2_i> = Re z_i, per edge
     if modulo_rotations:
         # rotating c2 by psi multiplies w2 by exp(i psi / 2): maximise |sum_i s_i z_i| over signs and
-        # psi.  For a direction v the best signs are sign Re(conj(v) z_i); they change only where v is
-        # perpendicular to some z_i, so the candidates are the 2(n - 1) arcs between those directions.
-        angles = np.angle(z)
-        cuts = np.sort(np.mod(np.concatenate([angles + np.pi / 2, angles - np.pi / 2]), 2 * np.pi))
-        mids = 0.5 * (cuts + np.roll(cuts, -1) + 2 * np.pi * (np.arange(len(cuts)) == len(cuts) - 1))
-        signs = np.sign(np.real(np.exp(-1j * mids)[:, None] * z[None, :]))
+        # psi; the best signs for each direction of the sum are the sweep's candidates
+        signs = _sweep_signs(z)
         totals = signs @ z
         k = int(np.abs(totals).argmax())
         s = signs[k]
@@ -331,11 +358,7 @@ def _exact_open_planar(c1, c2, t, scale_invariant, modulo_rotations):
     else:
         dx0 = x2 - x1
         dist = float(np.sqrt(2 * dtheta * np.sum(np.abs(dx0) ** 2)))
-    # the velocity of the curve: h_theta = w dw on each edge, integrated from the first vertex
-    dh = dtheta * w1 * dx0
-    u0 = np.zeros((n, 2))
-    u0[1:] = np.cumsum(np.stack([dh.real, dh.imag], -1), axis=0)
-    u0 -= kern.centroid(u0, closed=False)
+    u0 = velocity_from_lift(w1, dx0, closed=False)
     path = exact_planar_geodesic(c1, u0, t, closed=False, scale_invariant=scale_invariant)
     target = c2 @ rotation.T
     residual = float(np.abs(path.c[-1] - target).max() / np.abs(target).max()) if path.success else np.inf
@@ -384,13 +407,45 @@ def _best_signs(m, search):
     # they change only at the 2n directions where some tr(R^T m_i) vanishes, so one candidate per arc
     # between them.  (Against the exhaustive search it found the optimum in every one of 1200 random
     # pairs of frames and of polygons, n = 8, 12, 16; a proof is not known to us.)
-    a = m[:, 0, 0] + m[:, 1, 1]
-    b = m[:, 1, 0] - m[:, 0, 1]                                # tr(R(phi)^T m_i) = a cos phi + b sin phi
-    breaks = np.sort(np.mod(np.concatenate([np.arctan2(b, a) + np.pi / 2, np.arctan2(b, a) - np.pi / 2]), 2 * np.pi))
-    mids = 0.5 * (breaks + np.append(breaks[1:], breaks[0] + 2 * np.pi))
-    candidates = np.sign(np.cos(mids)[:, None] * a + np.sin(mids)[:, None] * b)
-    candidates[candidates == 0] = 1.0
+    # tr(R(phi)^T m_i) = Re(exp(-i phi) z_i) with z_i = (m_00 + m_11) + i (m_10 - m_01)
+    candidates = _sweep_signs((m[:, 0, 0] + m[:, 1, 1]) + 1j * (m[:, 1, 0] - m[:, 0, 1]))
     return candidates[int(cost(np.einsum("pi,ijk->pjk", candidates, m)).argmin())]
+
+
+def _aligned_principal_angles(Y1, Y2):
+    """Principal angles of two oriented planes (frames ``(n, 2)``), orientations aligned.
+
+    Returns ``(U, P1, normal, sines, theta)``: ``Y1 U`` and the matching principal vectors of ``Y2``
+    (the second reversed, and its angle replaced by pi - theta, when the orientations disagree), the
+    normal parts ``P2 - cos(theta) P1`` with their norms, and the angles (by atan2: accurate when small).
+    """
+    U, sv, Vt = np.linalg.svd(Y1.T @ Y2)
+    V = Vt.T
+    if np.linalg.det(U) * np.linalg.det(V) < 0:               # align the orientations: reverse the second pair
+        V[:, 1], sv[1] = -V[:, 1], -sv[1]
+    P1 = Y1 @ U
+    normal = Y2 @ V - sv * P1
+    sines = np.linalg.norm(normal, axis=0)
+    return U, P1, normal, sines, np.arctan2(sines, sv)
+
+
+def grassmann_distance(c1, c2, signs=None) -> float:
+    r"""The distance modulo rotations of two closed planar polygons for a *given* sign pattern of the second lift.
+
+    :math:`\sqrt{4\log^2(r_2/r_1) + 2(\theta_1^2 + \theta_2^2)}` on the cone over the oriented
+    Grassmannian (module docstring), with ``signs`` (shape ``(n,)``, entries +-1) multiplying the lift of
+    ``c2`` edge by edge; ``None`` takes the principal square root on every edge.
+    :func:`geodesic_between` (``modulo_rotations=True``) minimises this over the signs.
+    """
+    _, c1, c2 = _validated_pair(c1, c2, True)
+    if c1.shape[1] != 2:
+        raise ValueError(f"grassmann_distance needs planar polygons, got d = {c1.shape[1]}")
+    s = np.ones(len(c1)) if signs is None else np.asarray(signs, dtype=float)
+    if s.shape != (len(c1),) or not np.all(np.abs(s) == 1):
+        raise ValueError(f"signs must be {len(c1)} entries +1 or -1, one per edge")
+    (Y1, r1), (Y2, r2) = _frames(c1), _frames(c2)
+    theta = _aligned_principal_angles(Y1, s[:, None] * Y2)[-1]
+    return float(np.sqrt(4 * np.log(r2 / r1) ** 2 + 2 * np.sum(theta**2)))
 
 
 def _exact_closed_planar_modulo_rotations(c1, c2, t, search):
@@ -398,15 +453,7 @@ def _exact_closed_planar_modulo_rotations(c1, c2, t, search):
     Y1, r1 = _frames(c1)
     Y2, r2 = _frames(c2)
     s = _best_signs(np.einsum("ij,ik->ijk", Y1, Y2), search)
-    Y2s = s[:, None] * Y2
-    U, sv, Vt = np.linalg.svd(Y1.T @ Y2s)
-    V = Vt.T
-    if np.linalg.det(U) * np.linalg.det(V) < 0:               # align the orientations: reverse the second pair
-        V[:, 1], sv[1] = -V[:, 1], -sv[1]
-    P1, P2 = Y1 @ U, Y2s @ V                                  # principal vectors
-    normal = P2 - sv * P1
-    sines = np.linalg.norm(normal, axis=0)
-    theta = np.arctan2(sines, sv)                             # accurate for small angles, unlike arccos
+    U, P1, normal, sines, theta = _aligned_principal_angles(Y1, s[:, None] * Y2)
     Q = normal / np.where(sines > 0, sines, 1.0)
     log_ratio = float(np.log(r2 / r1))
     dist = float(np.sqrt(4 * log_ratio**2 + 2 * np.sum(theta**2)))
@@ -414,12 +461,7 @@ def _exact_closed_planar_modulo_rotations(c1, c2, t, search):
     weights = 2 * np.pi / n
     dY = (Q * theta) @ U.T
     dx = (log_ratio * r1 * Y1 + r1 * dY) / np.sqrt(2 * weights)
-    w1 = lift(c1)
-    dw = dx[:, 0] + 1j * dx[:, 1]
-    dh = weights * w1 * dw                                    # h_theta = w dw on each edge
-    u0 = np.zeros((n, 2))
-    u0[1:] = np.cumsum(np.stack([dh.real, dh.imag], -1)[:-1], axis=0)
-    u0 -= u0.mean(axis=0)
+    u0 = velocity_from_lift(lift(c1), dx[:, 0] + 1j * dx[:, 1])
     path = exact_planar_geodesic(c1, u0, t)
     if not path.success:
         return BoundaryGeodesic(np.nan, u0, path.t, path.c, np.eye(2), np.inf, "edge_collapse",

@@ -38,7 +38,7 @@ from ._validation import (
     check_closed,
 )
 
-__all__ = ["lift", "lift_velocity", "basic_mapping", "exact_planar_geodesic", "PlanarGeodesic",
+__all__ = ["lift", "lift_velocity", "velocity_from_lift", "basic_mapping", "exact_planar_geodesic", "PlanarGeodesic",
            "exact_smooth_geodesic", "SmoothGeodesic"]
 
 
@@ -81,6 +81,25 @@ def lift_velocity(c, h, *, closed: bool = True) -> np.ndarray:
     c = _planar(c, "c", closed)
     h = as_vertex_field(h, c.shape, "h")
     return _lift_velocity(c, h, _lift(c, closed), closed)
+
+
+def velocity_from_lift(w, dw, *, closed: bool = True) -> np.ndarray:
+    r"""The tangent vector ``h`` of a lifted velocity: the inverse of :func:`lift_velocity`.
+
+    :math:`h_\theta = w\,\delta w` on each edge, integrated from the first vertex and centred
+    (:func:`curvelib.centroid`).  ``w, dw`` are complex, one value per edge (``n`` edges if closed,
+    ``n - 1`` if open); a closed curve needs :math:`\sum_i w_i\delta w_i = 0` (``dw`` tangent to the
+    constraints of :math:`S`), and the closing edge's increment is then implied.  Returns ``(n, 2)``.
+    """
+    w, dw = np.asarray(w, dtype=complex), np.asarray(dw, dtype=complex)
+    closed = check_closed(closed)
+    ne = w.shape[-1]
+    dh = (2 * np.pi / ne) * w * dw                                  # edge increments dtheta * h_theta
+    n = ne if closed else ne + 1
+    h = np.zeros(n, complex)
+    h[1:] = np.cumsum(dh[:n - 1])
+    h -= h @ kern.section_weights(n, closed)
+    return np.stack([h.real, h.imag], -1)
 
 
 def basic_mapping(w, *, closed: bool = True) -> np.ndarray:

@@ -105,12 +105,8 @@ def test_sign_patterns_matter_and_the_local_search_finds_the_best(rng):
         assert best.distance <= local.distance + 1e-12
         agree += local.distance == pytest.approx(best.distance, rel=1e-12)
         # the principal square root on every edge (no search) is worse in most pairs
-        Y1, _ = cl.distances._frames(c1 - c1.mean(axis=0))
-        Y2, _ = cl.distances._frames(c2 - c2.mean(axis=0))
-        principal = np.sum(cl.distances._oriented_grassmann_angles(Y1.T @ Y2) ** 2)
-        chosen = np.sum(cl.distances._oriented_grassmann_angles(
-            Y1.T @ (cl.distances._best_signs(np.einsum("ij,ik->ijk", Y1, Y2), "exhaustive")[:, None] * Y2)) ** 2)
-        matters += principal > chosen + 1e-9
+        principal = cl.distances.grassmann_distance(c1, c2)
+        matters += principal > best.distance + 1e-9
     assert agree == 20
     assert matters >= 10
 
@@ -162,3 +158,13 @@ def test_bad_input(kwargs, exc, pattern):
     args.update(kwargs)
     with pytest.raises(exc, match=pattern):
         cl.geodesic_between(args.pop("c1"), args.pop("c2"), **args)
+
+
+def test_path_length_of_a_geodesic_is_its_distance_and_signs_are_validated(rng):
+    c1, c2 = random_polygon(rng, 7, 2), 1.2 * random_polygon(rng, 7, 2)
+    res = cl.geodesic_between(c1, c2, samples=81)
+    assert cl.distances.path_length(res.t, res.c) == pytest.approx(res.distance, rel=1e-4)
+    straight = np.array([(1 - s) * res.c[0] + s * res.c[-1] for s in res.t])
+    assert cl.distances.path_length(res.t, straight) > res.distance
+    with pytest.raises(ValueError, match="signs must be 7 entries"):
+        cl.distances.grassmann_distance(c1, c2, signs=np.zeros(7))

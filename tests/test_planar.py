@@ -97,3 +97,14 @@ def test_piecewise_linear_curve_and_errors():
         convergence.polygon_convergence_study(c, c, [7], 1.0)
     with pytest.raises(ValueError, match="reference must be"):
         convergence.polygon_convergence_study(c, 0 * c, [10], 1.0, reference="nope")
+
+
+@pytest.mark.parametrize("closed", [True, False])
+def test_velocity_from_lift_inverts_lift_velocity(rng, closed):
+    n = 7
+    c = np.stack([np.cos(np.arange(n)), np.sin(2.0 * np.arange(n))], 1) + 0.1 * rng.normal(size=(n, 2))
+    h = rng.normal(size=(n, 2))
+    h -= cl.centroid(h, closed=closed)
+    w = cl.planar.lift(c, closed=closed)
+    back = cl.planar.velocity_from_lift(w, cl.planar.lift_velocity(c, h, closed=closed), closed=closed)
+    np.testing.assert_allclose(back, h, atol=1e-12)
