@@ -168,3 +168,12 @@ def test_path_length_of_a_geodesic_is_its_distance_and_signs_are_validated(rng):
     assert cl.distances.path_length(res.t, straight) > res.distance
     with pytest.raises(ValueError, match="signs must be 7 entries"):
         cl.distances.grassmann_distance(c1, c2, signs=np.zeros(7))
+
+
+def test_the_sweep_holds_the_best_signs_of_every_direction(rng):
+    """The candidates of the sign sweep: for any direction v, sign Re(conj(v) z_i) is one of them."""
+    z = rng.normal(size=9) + 1j * rng.normal(size=9)
+    candidates = {tuple(s) for s in cl.distances._sweep_signs(z)}
+    assert len(candidates) == 18
+    for phi in rng.uniform(0, 2 * np.pi, 500):
+        assert tuple(np.sign(np.real(np.exp(-1j * phi) * z))) in candidates
