@@ -256,10 +256,13 @@ rows:
             tests/test_planar_distance.py::test_modulo_scaling_drops_the_radial_term,
             tests/test_planar_distance.py::test_modulo_starting_point_is_the_best_shift,
             tests/test_planar_distance.py::test_every_quotient_at_once,
+            tests/test_planar_distance.py::test_sweep_totals_are_the_sums_of_their_patterns,
+            tests/test_planar_distance.py::test_lift_angles_are_the_principal_angles_of_the_svd,
+            tests/test_planar_distance.py::test_the_quick_distance_is_the_validated_one_and_declines_bad_input,
             tests/test_distances.py::test_success_means_the_residual_is_within_tol]
     chapter: distances
     mutants: [stiefel-part-factor, sign-choice-chordal, stiefel-exp-quaternion,
-              sweep-delta-sign]
+              sweep-flip-adds, lift-angles-no-reflection]
 
 # Theorem-like environments that are not computable statements, with the reason.
 not_computable:

@@ -315,6 +315,11 @@ def distance(c1, c2, *, closed: bool = True, scale_invariant: bool = True, modul
     the shortest path collapses an edge (exact forms; the number is the same either way: an infimum
     over paths of polygons).  Raises ``RuntimeError`` with the solver's message if no distance was found.
     """
+    if method in ("auto", "exact") and not shooting_options:       # clean planar input: light checks, no path
+        value = planar.quick_distance(c1, c2, closed, scale_invariant, modulo_rotations, modulo_scaling,
+                                      modulo_starting_point, sign_search, check_collapse)
+        if value is not None:
+            return value
     res = _distance_result(c1, c2, closed, scale_invariant, modulo_rotations, modulo_scaling, modulo_starting_point,
                            method, sign_search, check_collapse, shooting_options)
     if res.status not in _STATUSES_WITH_DISTANCE:

@@ -60,6 +60,9 @@ def metric(c, h, k, *, closed: bool = True) -> float:
     >>> round(cl.metric(c, c, c), 12), round(cl.metric(c, c @ [[0, 1], [-1, 0]], c @ [[0, 1], [-1, 0]]), 12)
     (1.0, 1.0)
     """
+    value = _planar_metric(c, h, k, closed)
+    if value is not None:
+        return value
     # One pass of validation and one of arithmetic: the edge lengths checked are those the formula uses.
     c = as_polygon(c, check_edges=False, closed=closed)
     h, k = as_vertex_field(h, c.shape, "h"), as_vertex_field(k, c.shape, "k")
@@ -69,6 +72,46 @@ def metric(c, h, k, *, closed: bool = True) -> float:
     for j in range(1, c.shape[1]):
         pairing += eh[:, j] * ek[:, j]
     return float((pairing / ell).sum() / ell.sum())
+
+
+def _planar_metric(c, h, k, closed):
+    r""":func:`metric` for planar float arrays in complex arithmetic, validated by its own result; ``None`` otherwise.
+
+    With the vertices as complex numbers (a zero-copy view of the ``(n, 2)`` arrays) the sum is
+    :math:`\operatorname{Re}\sum_i \overline{\Delta h_i}\,\Delta k_i/\ell_i`, one BLAS ``vdot``.  The checks
+    of :func:`as_polygon` come free: every entry of ``c`` enters an edge, so a finite total length
+    with no edge below ``1e-14`` of it proves ``c`` finite and immersed (stricter than the rule of
+    :func:`curvelib._validation.check_polygon_edges`), and a NaN or infinity in ``h`` or ``k`` makes the value
+    non-finite.  Anything else (other types, shapes, a short edge, a non-finite value) returns
+    ``None``, and :func:`metric` validates in full, raising the error that names the problem.
+    """
+    if not (type(c) is np.ndarray and type(h) is np.ndarray and type(k) is np.ndarray and c.dtype == _FLOAT
+            and h.dtype == _FLOAT and k.dtype == _FLOAT and c.ndim == 2 and c.shape[1] == 2 and c.shape[0] >= 3
+            and h.shape == c.shape and k.shape == c.shape and (closed is True or closed is False)
+            and c.flags.c_contiguous and h.flags.c_contiguous and k.flags.c_contiguous):
+        return None
+    with np.errstate(all="ignore"):                  # non-finite input is reported by the full validation
+        zc, zh, zk = c.view(complex)[:, 0], h.view(complex)[:, 0], k.view(complex)[:, 0]
+        ell = np.abs(zc[1:] - zc[:-1])
+        total = np.add.reduce(ell)
+        value = np.vdot(zh[1:] - zh[:-1], (zk[1:] - zk[:-1]) / ell)
+        shortest = np.minimum.reduce(ell)
+        total, value, shortest = float(total), value.real, float(shortest)
+        if closed:                                   # the closing edge, in Python's complex arithmetic
+            try:
+                last = abs(zc.item(0) - zc.item(-1))
+                value += ((zh.item(0) - zh.item(-1)).conjugate() * (zk.item(0) - zk.item(-1))).real / last
+            except (OverflowError, ZeroDivisionError):
+                return None
+            total += last
+            shortest = min(shortest, last)
+        if not shortest > 1e-14 * total:             # a collapsed or non-finite polygon (also total = 0)
+            return None
+        value = float(value / total)
+    return value if value - value == 0.0 else None
+
+
+_FLOAT = np.dtype(np.float64)
 
 
 def momentum(c, h, *, closed: bool = True) -> np.ndarray:

@@ -29,6 +29,36 @@ def test_metric_and_momentum_against_dense(rng, n, d):
     assert abs(eig[0]) < 1e-12 * eig[-1] and eig[1] > 1e-8 * eig[-1]
 
 
+@pytest.mark.parametrize("closed", [True, False])
+def test_planar_metric_in_complex_arithmetic_matches_the_real_formula(rng, closed):
+    """The planar fast path (complex view, one vdot) against the vertex-major formula on a strided copy."""
+    for n in (3, 4, 17, 64):
+        c = random_polygon(rng, n, 2)
+        h, k = rng.normal(size=(2, n, 2))
+        fast = cl.metric(c, h, k, closed=closed)
+        strided = [np.asfortranarray(x) for x in (c, h, k)]              # not C-contiguous: the general path
+        general = cl.metric(*strided, closed=closed)
+        e, eh, ek = (np.diff(x, axis=0, append=x[:1]) if closed else np.diff(x, axis=0) for x in (c, h, k))
+        ell = np.linalg.norm(e, axis=1)
+        assert fast == pytest.approx(np.sum(np.sum(eh * ek, 1) / ell) / ell.sum(), rel=1e-12)
+        assert fast == pytest.approx(general, rel=1e-12)
+
+
+@pytest.mark.parametrize("closed", [True, False])
+def test_planar_metric_reports_bad_input_like_the_full_validation(closed):
+    c = np.array([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]])
+    h = np.ones_like(c)
+    for bad, name in [(np.where(np.eye(4, 2, dtype=bool), np.inf, c), "c"), (np.vstack([c[:3], c[2:3]]), "zero-length"),
+                      (np.vstack([c[:3], c[2:3] + 1e-16]), "zero-length")]:
+        with pytest.raises(ValueError, match=name):
+            cl.metric(bad, h, h, closed=closed)
+    for field in (np.inf, np.nan):
+        k = h.copy()
+        k[1, 0] = field
+        with pytest.raises(ValueError, match="k must be finite"):
+            cl.metric(c, h, k, closed=closed)
+
+
 @pytest.mark.parametrize("n,d", SHAPES)
 def test_cometric_against_double_sum_and_pinv(rng, n, d):
     c = random_polygon(rng, n, d)

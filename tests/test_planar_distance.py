@@ -175,3 +175,69 @@ def test_a_real_cell_and_its_turned_relabelled_rescaled_copy():
         res = cl.geodesic_between(c, copy, modulo_rotations=True, modulo_scaling=True, modulo_starting_point=True)
         assert res.distance < 1e-10 and res.shift == k
         assert res.scale == pytest.approx(1 / scale, rel=1e-12)
+
+
+@pytest.mark.parametrize("symmetric", [True, False])
+def test_sweep_totals_are_the_sums_of_their_patterns(rng, symmetric):
+    """Each candidate's total is sum_i s_i values_i for the signs pattern() reports, batched over two leading axes."""
+    z = rng.normal(size=(3, 2, 9)) + 1j * rng.normal(size=(3, 2, 9))
+    z[0, 0, 2] = z[0, 0, 2].real                                            # a real phase (flips last)
+    values = np.stack([z, rng.normal(size=z.shape) + 1j * rng.normal(size=z.shape)], -1)
+    sweep = cl.planar.signs.Sweep(z, values, symmetric=symmetric)
+    assert sweep.totals.shape == (3, 2, 9 if symmetric else 18, 2)
+    for index in np.ndindex(3, 2):
+        patterns = np.array([sweep.pattern(index, k) for k in range(sweep.totals.shape[-2])])
+        np.testing.assert_allclose(sweep.totals[index], patterns @ values[index], atol=1e-12)
+        distinct = {tuple(p) for p in patterns} | ({tuple(-p) for p in patterns} if symmetric else set())
+        assert len(distinct) == 18
+        for phi in rng.uniform(0, 2 * np.pi, 100):                          # every direction's best signs are there
+            assert tuple(np.where(np.real(np.exp(-1j * phi) * z[index]) >= 0, 1.0, -1.0)) in distinct
+
+
+def test_lift_angles_are_the_principal_angles_of_the_svd(rng):
+    """The principal angles from Z and Z' (no SVD) against grassmann_log (SVD of Y1^T Y2), and the plane's rotation."""
+    from curvelib.planar.grassmann import grassmann_log, lift_angles
+    from curvelib.planar.lift import checked_edges, closed_frame, unit_lift
+
+    for n in (4, 7, 40):
+        c1, c2 = random_polygon(rng, n, 2), random_polygon(rng, n, 2)
+        signs = rng.choice([-1.0, 1.0], n)
+        (Y1, r1), (Y2, _) = closed_frame(c1), closed_frame(c2, signs=signs)
+        u1, L1 = unit_lift(*checked_edges(c1))
+        np.testing.assert_allclose(np.stack([u1.real, u1.imag], -1), Y1, atol=1e-14)
+        assert np.sqrt(2 * L1) == pytest.approx(r1, rel=1e-14)
+        theta, Z = lift_angles(Y1[:, 0] + 1j * Y1[:, 1], (Y2[:, 0] + 1j * Y2[:, 1])[None])
+        _, theta_svd, R = grassmann_log(Y1, Y2)
+        np.testing.assert_allclose(theta[0], theta_svd, atol=1e-13)
+        assert np.angle(Z[0]) == pytest.approx(np.arctan2(R[1, 0], R[0, 0]), abs=1e-12)
+    # small angles stay accurate (arccos of a cosine near 1 would lose half the digits): their root sum of squares,
+    # the distance (the split between two nearly equal tiny angles is not determined by the cosines)
+    c = random_polygon(rng, 12, 2)
+    Y, _ = closed_frame(c)
+    Yt, _ = closed_frame(c + 1e-9 * rng.normal(size=c.shape))
+    theta, _ = lift_angles(Y[:, 0] + 1j * Y[:, 1], Yt[:, 0] + 1j * Yt[:, 1])
+    assert 1e-10 < np.hypot(*theta) < 1e-8
+    assert np.hypot(*theta) == pytest.approx(np.hypot(*grassmann_log(Y, Yt)[1]), rel=1e-6)
+
+
+def test_the_quick_distance_is_the_validated_one_and_declines_bad_input(rng):
+    from curvelib.planar.distance import quick_distance
+    from curvelib.planar.lift import checked_edges
+
+    c1, c2 = random_polygon(rng, 9, 2), random_polygon(rng, 9, 2) + 5.0          # translations do not matter
+    for closed in (True, False):
+        for quotients in [{}, {"modulo_rotations": True}, {"modulo_rotations": True, "modulo_scaling": True},
+                          {"modulo_scaling": True}] + ([{"modulo_rotations": True, "modulo_starting_point": True}] if closed else []):
+            full = planar_distance(c1, c2, closed=closed, **quotients).distance
+            assert cl.distance(c1, c2, closed=closed, **quotients) == pytest.approx(full, rel=1e-12)
+    assert checked_edges(c1) is not None
+    collapsed = c1.copy()
+    collapsed[3] = collapsed[2] + 1e-15
+    for bad in (collapsed, np.where(np.eye(9, 2, dtype=bool), np.nan, c1), np.asfortranarray(c1), c1.astype(np.float32),
+                c1[:, :1], c1[:2]):
+        assert checked_edges(bad) is None
+    assert quick_distance(c1, c2[:8], True, True, False, False, False, "auto", False) is None
+    assert quick_distance(c1[:3], c2[:3], True, True, False, False, False, "auto", False) is None   # triangles shoot
+    with pytest.raises(ValueError, match="zero-length edge"):
+        cl.distance(collapsed, c2)
+    np.testing.assert_allclose(cl.distance(np.asfortranarray(c1), c2), cl.distance(c1, c2), rtol=1e-12)

@@ -42,13 +42,13 @@ from .. import _kernels as kern
 from .._validation import as_polygon_pair, check_bool
 from ..rotations import rotation_matrix
 from .geodesic import exact_planar_geodesic
-from .grassmann import grassmann_log, oriented_angles
-from .lift import frame_of_lift, raw_lift, velocity_from_frame, velocity_from_lift
+from .grassmann import grassmann_log, lift_angles, oriented_angles
+from .lift import checked_edges, complex_edges, unit_lift, velocity_from_frame, velocity_from_lift
 from .signs import Sweep, all_patterns, edge_products, rotation_phases
 from .sphere import sphere_log
-from .stiefel import _sqrt_psd, distance_gradient, frame_logs, stiefel_exp, stiefel_log
+from .stiefel import distance_gradient, frame_logs, stiefel_exp, stiefel_log
 
-__all__ = ["planar_distance", "PlanarDistance", "EXHAUSTIVE_UP_TO", "distances_to", "grassmann_alignment"]
+__all__ = ["planar_distance", "PlanarDistance", "EXHAUSTIVE_UP_TO", "distances_to", "grassmann_alignment", "align_lifts"]
 
 #: ``sign_search="auto"`` searches every sign pattern up to this many edges (closed curves).
 EXHAUSTIVE_UP_TO = 12
@@ -208,27 +208,52 @@ def check_options(closed, scale_invariant, modulo_rotations, modulo_scaling, mod
 
 
 def solve(c1, c2, closed, scale_invariant, modulo_rotations, modulo_scaling, modulo_starting_point, sign_search,
-          check_collapse=False) -> PlanarDistance:
-    """:func:`planar_distance` on validated, centred polygons and options."""
+          check_collapse=False, edges=None) -> PlanarDistance:
+    """:func:`planar_distance` on validated, centred polygons and options.
+
+    ``edges``: the ``(e, L)`` pairs of :func:`curvelib.planar.lift.checked_edges` of both, if known.
+    """
+    if edges is None:
+        edges = [(e, float(np.abs(e).sum())) for e in (complex_edges(c1, closed), complex_edges(c2, closed))]
     if not closed:
-        return _open(c1, c2, scale_invariant, modulo_rotations, modulo_scaling)
+        return _open(c1, c2, scale_invariant, modulo_rotations, modulo_scaling, edges)
     return _closed(c1, c2, scale_invariant, modulo_rotations, modulo_scaling, modulo_starting_point, sign_search,
-                   check_collapse)
+                   check_collapse, edges)
+
+
+def quick_distance(c1, c2, closed, scale_invariant, modulo_rotations, modulo_scaling, modulo_starting_point,
+                   sign_search, check_collapse):
+    """``planar_distance(...).distance`` for clean input, with the light checks of :func:`curvelib.planar.lift.checked_edges`.
+
+    ``None`` unless both polygons are clean, of one shape, the flags bools and the result has a
+    distance: the caller then takes the validated path (which raises the error naming the problem).
+    Bad options raise here as there.  The polygons need no centring: the distance depends on the edges.
+    """
+    if closed is not True and closed is not False:
+        return None
+    first, second = checked_edges(c1, closed), checked_edges(c2, closed)
+    if first is None or second is None or c1.shape != c2.shape or (closed and not modulo_rotations and len(c1) < 4):
+        return None                                  # (closed triangles: method="auto" shoots)
+    options = check_options(closed, scale_invariant, modulo_rotations, modulo_scaling, modulo_starting_point,
+                            sign_search, len(c1))
+    res = solve(c1, c2, closed, *options, check_collapse=check_bool(check_collapse, "check_collapse"),
+                edges=(first, second))
+    return res.distance if res.status in ("converged", "collapse") else None
 
 
 # ---------------------------------------------------------------------------------------------- open curves
 
-def _open(c1, c2, scale_invariant, modulo_rotations, modulo_scaling):
+def _open(c1, c2, scale_invariant, modulo_rotations, modulo_scaling, edges):
     n = len(c1)
     weight = 2 * np.pi / (n - 1)
-    w1, w2 = raw_lift(c1, False), raw_lift(c2, False)
+    w1, w2 = (np.sqrt(e * ((n - 1) / np.pi)) for e, _ in edges)                # sqrt(2 edge / dtheta)
     z = np.conj(w1) * w2 * weight                 # <x1_i, x2_i> = Re z_i, per edge
     rotation = np.eye(2)
     if modulo_rotations:
         # rotating c2 by psi multiplies w2 by exp(i psi / 2): maximise |sum_i s_i z_i| over signs and psi; the
         # best signs for each direction of the sum are the sweep's candidates
-        sweep = Sweep(z, np.stack([z.real, z.imag], -1))
-        totals = sweep.totals[..., 0] + 1j * sweep.totals[..., 1]
+        sweep = Sweep(z, z[:, None], symmetric=True)                 # |sum_i s_i z_i| is the same for -s
+        totals = sweep.totals[:, 0]
         k = int(np.abs(totals).argmax())
         s = sweep.pattern((), k)
         phase = np.conj(totals[k]) / abs(totals[k]) if totals[k] != 0 else 1.0    # aligns sum s_i z_i with R+
@@ -260,10 +285,7 @@ def _lower_bounds(M):
 class _Candidates:
     """Sign candidates of every shift (and every shape of a batch): totals ``(..., S, C, 4)``, and each one's signs."""
 
-    def __init__(self, m, search, sweep=None):
-        if sweep is not None:
-            self.sweep, self.totals = sweep, sweep.totals
-            return
+    def __init__(self, m, search):
         n = m.shape[-2]
         if search == "exhaustive":
             self.patterns = all_patterns(n)
@@ -278,71 +300,96 @@ class _Candidates:
         return self.patterns[k] if self.sweep is None else self.sweep.pattern(index, k)
 
 
-def _shifted(Y, modulo_starting_point):
-    """Frames of every cyclic relabelling: ``(..., S, n, 2)`` with ``[..., k, i] = Y[..., i + k]`` (S = 1 without the quotient)."""
-    n = Y.shape[-2]
-    if not modulo_starting_point:
-        return Y[..., None, :, :]
-    return Y[..., (np.arange(n)[None, :] + np.arange(n)[:, None]) % n, :]
+def align_lifts(u, vs, *, modulo_starting_point: bool = False, search: str = "sweep"):
+    r"""The best shift and signs of many unit lifts ``vs`` (``(m, n)``) against one, ``u`` (``(n,)``), modulo rotations.
+
+    The lifts are complex (:func:`curvelib.planar.grassmann.lift_angles`: the frame is
+    :math:`(\operatorname{Re}u, \operatorname{Im}u)`).  With :math:`Z = \sum_i\bar u_is_iv_i` and
+    :math:`Z' = \sum_iu_is_iv_i`, the cosines of the oriented principal angles are :math:`(|Z| \pm |Z'|)/2`, so a
+    candidate costs two absolute values and two arccosines (to rank them; the winner's angles are then
+    computed accurately).  The sweep's candidates (:class:`curvelib.planar.signs.Sweep`, ``symmetric``:
+    :math:`-Y = YR(\pi)` is the same oriented plane) of every shape and shift are one array computation.
+    Returns ``(shifts (m,), signs (m, n), aligned (m, n), theta (m, 2), Z (m,))``: ``aligned[j]`` is
+    ``signs[j] * vs[j]`` relabelled by ``shifts[j]``, ``theta`` its principal angles and ``Z`` its rotation part.
+    """
+    m, n = vs.shape
+    rolled = vs[:, _cyclic(n)] if modulo_starting_point else vs[:, None, :]          # (m, S, n)
+    values = np.empty(rolled.shape + (2,), complex)
+    np.multiply(np.conj(u), rolled, out=values[..., 0])                             # rotation parts
+    np.multiply(u, rolled, out=values[..., 1])                                      # reflection parts
+    if search == "exhaustive":
+        patterns = all_patterns(n, first_positive=True)                             # s and -s: the same plane
+        totals = np.einsum("pi,msik->mspk", patterns, values)
+    else:
+        sweep = Sweep(values[..., 0], values, symmetric=True)
+        totals = sweep.totals                                                       # (m, S, C, 2)
+    size = np.abs(totals)
+    plus, minus = size[..., 0] + size[..., 1], size[..., 0] - size[..., 1]      # twice the cosines
+    plus *= 0.5
+    minus *= 0.5
+    np.minimum(plus, 1.0, out=plus)                                             # round-off
+    np.clip(minus, -1.0, 1.0, out=minus)
+    cost = np.arccos(plus, out=plus) ** 2
+    cost += np.arccos(minus, out=minus) ** 2
+    C = cost.shape[-1]
+    best = cost.reshape(m, -1).argmin(axis=1)
+    shifts, k = best // C, best % C
+    rows = np.arange(m)
+    if search == "exhaustive":
+        signs = patterns[k]
+    else:
+        order = sweep.order[rows, shifts]                                     # (m, n)
+        rank = np.empty_like(order)
+        rank[rows[:, None], order] = np.arange(n)
+        signs = np.where(rank <= k[:, None], -1.0, 1.0)
+        signs *= sweep.start[rows, shifts]
+    aligned = signs * rolled[rows, shifts]
+    theta, Z = lift_angles(u, aligned)
+    return shifts, signs, aligned, theta, Z
 
 
-def grassmann_alignment(Y1, Ys, *, modulo_starting_point: bool = False, search: str = "sweep", chunk: int = 16):
+def _cyclic(n):
+    """``[k, i] = (i + k) % n``: the vertex (edge) ``i`` of the relabelling that starts at ``k``."""
+    return (np.arange(n)[None, :] + np.arange(n)[:, None]) % n
+
+
+def _unit_lift(Y):
+    """Frames ``(..., n, 2)`` as complex unit lifts ``(..., n)``."""
+    return Y[..., 0] + 1j * Y[..., 1]
+
+
+def _frame(u):
+    """Complex unit lifts ``(..., n)`` as frames ``(..., n, 2)``."""
+    return np.stack([u.real, u.imag], -1)
+
+
+def grassmann_alignment(Y1, Ys, *, modulo_starting_point: bool = False, search: str = "sweep"):
     r"""The best shift and signs of many frames ``Ys`` (``(m, n, 2)``) against one frame ``Y1`` (``(n, 2)``), modulo rotations.
 
-    With the rows as complex numbers, :math:`u_i = Y_{1,i}`, :math:`v_i = Y_{2,i}`, the 2x2 matrix
-    :math:`M = Y_1^TY_2` is :math:`Z = \sum_i\bar u_iv_i` (its rotation part) and :math:`Z' = \sum_iu_iv_i` (its
-    reflection part): its singular values are :math:`(|Z| \pm |Z'|)/2`, the second negative exactly when
-    :math:`\det M < 0`, so the oriented principal angles are :math:`\arccos((|Z| \pm |Z'|)/2)`.  The sweep's
-    candidates of every shape and shift are one array computation per chunk of shapes, their costs
-    two absolute values and two arccosines each.  Returns ``(shifts (m,), signs (m, n), aligned frames
+    :func:`align_lifts` on the frames as complex lifts.  Returns ``(shifts (m,), signs (m, n), aligned frames
     (m, n, 2))``: ``aligned[j] = signs[j] * Ys[j]`` relabelled by ``shifts[j]``.
     """
-    m, n = Ys.shape[:2]
-    shifts = np.zeros(m, dtype=int)
-    signs = np.ones((m, n))
-    aligned = np.empty_like(Ys)
-    u = Y1[:, 0] + 1j * Y1[:, 1]
-    for lo in range(0, m, chunk):
-        rolled = _shifted(Ys[lo:lo + chunk], modulo_starting_point)            # (b, S, n, 2)
-        if search == "exhaustive":
-            cands = _Candidates(edge_products(Y1, rolled), search)             # totals (b, S, C, 4)
-            b, S, C = cands.totals.shape[:3]
-            cost = np.sum(oriented_angles(cands.totals.reshape(b, S, C, 2, 2)) ** 2, -1).reshape(b, S * C)
-        else:
-            v = rolled[..., 0] + 1j * rolled[..., 1]
-            z, zp = np.conj(u) * v, u * v                                     # rotation and reflection parts per edge
-            cands = _Candidates(None, search, sweep=Sweep(z, np.stack([z.real, z.imag, zp.real, zp.imag], -1)))
-            b, S, C = cands.totals.shape[:3]
-            T = cands.totals
-            rot, ref = np.hypot(T[..., 0], T[..., 1]), np.hypot(T[..., 2], T[..., 3])
-            cost = (np.arccos(np.clip(0.5 * (rot + ref), -1.0, 1.0)) ** 2
-                    + np.arccos(np.clip(0.5 * (rot - ref), -1.0, 1.0)) ** 2).reshape(b, S * C)
-        best = cost.argmin(axis=1)
-        for j, (shift, k) in enumerate(zip(best // C, best % C)):
-            shifts[lo + j] = shift
-            signs[lo + j] = cands.signs((j, shift), k)
-            aligned[lo + j] = signs[lo + j][:, None] * rolled[j, shift]
-    return shifts, signs, aligned
+    shifts, signs, aligned, _, _ = align_lifts(_unit_lift(Y1), _unit_lift(Ys), modulo_starting_point=modulo_starting_point,
+                                               search=search)
+    return shifts, signs, _frame(aligned)
 
 
 def distances_to(c1, shapes, *, modulo_scaling: bool = False, modulo_starting_point: bool = False,
-                 sign_search: str = "sweep"):
+                 sign_search: str = "sweep", chunk: int = 16):
     r"""Distances modulo rotations from one closed planar polygon to many, in one array computation per chunk.
 
-    ``c1`` (n, 2) and ``shapes`` (m, n, 2) are validated and centred; returns ``(m,)``, equal to
+    ``c1`` (n, 2) and ``shapes`` (m, n, 2) are validated; returns ``(m,)``, equal to
     :func:`planar_distance` with ``modulo_rotations=True`` for each (the same search, batched).
     """
     shapes = np.asarray(shapes, dtype=float)
-    m, n = shapes.shape[:2]
-    Y1, r1 = frame_of_lift(raw_lift(c1))
-    e = np.roll(shapes, -1, axis=1) - shapes
-    w = np.sqrt((e[..., 0] + 1j * e[..., 1]) * (n / np.pi))
-    Ys, rs = frame_of_lift(w)
-    _, _, aligned = grassmann_alignment(Y1, Ys, modulo_starting_point=modulo_starting_point, search=sign_search)
-    theta = grassmann_log(Y1, aligned)[1]
-    frame2 = np.sum(theta**2, axis=-1)
-    radial = 0.0 if modulo_scaling else np.log(rs / float(r1)) ** 2
-    return np.sqrt(4 * radial + 2 * frame2)
+    u, L1 = unit_lift(complex_edges(c1))
+    out = np.empty(len(shapes))
+    for lo in range(0, len(shapes), chunk):
+        vs, L2 = unit_lift(complex_edges(shapes[lo:lo + chunk]))
+        theta = align_lifts(u, vs, modulo_starting_point=modulo_starting_point, search=sign_search)[3]
+        radial = 0.0 if modulo_scaling else np.log(L2 / L1) ** 2              # log^2(r2/r1) = log^2(L2/L1) / 4
+        out[lo:lo + chunk] = np.sqrt(radial + 2 * np.sum(theta**2, axis=-1))
+    return out
 
 
 def _stiefel_search(cands, m, search):
@@ -418,24 +465,23 @@ def _descend(m, starts, tries=3):
     return [(int(s), sg, float(d)) for s, sg, d in zip(shifts, signs, dist)]
 
 
-def _sqrt_psd2(M):
-    return _sqrt_psd(np.eye(2) - np.swapaxes(M, -1, -2) @ M)
-
-
-def _closed(c1, c2, scale_invariant, modulo_rotations, modulo_scaling, modulo_starting_point, search, check_collapse):
+def _closed(c1, c2, scale_invariant, modulo_rotations, modulo_scaling, modulo_starting_point, search, check_collapse,
+            edges):
     n = len(c1)
-    Y1, r1 = frame_of_lift(raw_lift(c1))
-    Y2, r2 = frame_of_lift(raw_lift(c2))
-    r1, r2 = float(r1), float(r2)
-    if modulo_starting_point:
-        rolled = Y2[(np.arange(n)[None, :] + np.arange(n)[:, None]) % n]        # (shift k, row i) = Y2[i + k]
-    else:
-        rolled = Y2[None]
+    (u1, L1), (u2, L2) = (unit_lift(e, L) for e, L in edges)
+    r1, r2 = float(np.sqrt(2 * L1)), float(np.sqrt(2 * L2))                     # r^2 = 2 length
+    rotation, frames = np.eye(2), None
     if modulo_rotations:
-        shifts, signs_, _ = grassmann_alignment(Y1, Y2[None], modulo_starting_point=modulo_starting_point,
-                                                search=search)
-        shift, signs = int(shifts[0]), signs_[0]
+        shifts, signs_, aligned, theta, Z = align_lifts(u1, u2[None], modulo_starting_point=modulo_starting_point,
+                                                       search=search)
+        shift, signs, u2s = int(shifts[0]), signs_[0], aligned[0]
+        frame_dist = float(np.sqrt(theta[0, 0] ** 2 + theta[0, 1] ** 2))
+        # Y(1) = Y2s R(arg Z): the lift times exp(i gamma) with R(arg Z) = R(-gamma), the curve turned by 2 gamma
+        rotation = rotation_matrix(-2.0 * float(np.angle(Z[0])))
+        status, message = "converged", "closed form on the oriented Grassmannian"
     else:
+        Y1, Y2 = _frame(u1), _frame(u2)
+        rolled = Y2[_cyclic(n)] if modulo_starting_point else Y2[None]            # (shift k, row i) = Y2[i + k]
         m = edge_products(Y1[None], rolled)                                      # (S, n, 4)
         cands = _Candidates(m, search)
         try:
@@ -443,17 +489,7 @@ def _closed(c1, c2, scale_invariant, modulo_rotations, modulo_scaling, modulo_st
         except _SearchFailure as exc:
             return PlanarDistance(np.nan, "not_converged", str(exc), "stiefel", search, np.ones(n), 0, np.eye(2), 1.0,
                                   c1, c2, True, scale_invariant, lambda: (np.zeros_like(c1), None))
-    Y2s = signs[:, None] * rolled[shift]
-    rotation = np.eye(2)
-    if modulo_rotations:
-        dY, theta, R_plane = grassmann_log(Y1, Y2s)
-        frame_dist = float(np.sqrt(theta[0] ** 2 + theta[1] ** 2))
-        # Y(1) = Y2s R_plane: the lift times exp(i gamma) with R_plane = R(-gamma), the curve turned by 2 gamma
-        rotation = rotation_matrix(-2.0 * np.arctan2(R_plane[1, 0], R_plane[0, 0]))
-        status, message = "converged", "closed form on the oriented Grassmannian"
-        frames = None
-    else:
-        log = stiefel_log(Y1, Y2s)
+        log = stiefel_log(Y1, signs[:, None] * rolled[shift])
         frames, frame_dist = log.geodesic, log.distance
         status = "converged" if log.success else "not_converged"
         message = f"closed form on the Stiefel manifold ({log.message})" if log.success else log.message
@@ -476,7 +512,8 @@ def _closed(c1, c2, scale_invariant, modulo_rotations, modulo_scaling, modulo_st
         dist = np.nan
 
     def velocity():
-        geo = frames if frames is not None else stiefel_exp(Y1, dY)
+        Y1 = _frame(u1)
+        geo = frames if frames is not None else stiefel_exp(Y1, grassmann_log(Y1, _frame(u2s))[0])
         return velocity_from_frame(Y1, r1, radial, tangential * geo.velocity), geo
 
     result = PlanarDistance(dist, status, message, ("" if scale_invariant else "cone over ")

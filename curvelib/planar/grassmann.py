@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["oriented_angles", "grassmann_log"]
+__all__ = ["oriented_angles", "grassmann_log", "lift_angles"]
 
 
 def oriented_angles(M):
@@ -58,3 +58,35 @@ def grassmann_log(Y1, Y2):
     theta = np.arctan2(sines, sv)
     Q = normal / np.where(sines > 0, sines, 1.0)[..., None, :]
     return (Q * theta[..., None, :]) @ np.swapaxes(U, -1, -2), theta, V @ np.swapaxes(U, -1, -2)
+
+
+def lift_angles(u, v):
+    r"""The oriented principal angles of two frames given as complex lifts, accurately: ``(theta (..., 2), Z (...))``.
+
+    The frame :math:`Y = (\operatorname{Re}u, \operatorname{Im}u)` of a unit lift ``u`` (``(..., n)``,
+    :math:`\sum_i|u_i|^2 = 2`, :math:`\sum_iu_i^2 = 0`) sends :math:`a \in \mathbb R^2 \cong \mathbb C` to
+    :math:`\operatorname{Re}(\bar a u)`.  With :math:`Z = \sum_i\bar u_iv_i` and :math:`Z' = \sum_iu_iv_i`,
+    :math:`\langle Y_1a, Y_2b\rangle = \frac12\operatorname{Re}(\bar a b\bar Z) + \frac12\operatorname{Re}(\bar a\bar bZ')`, so
+    the principal pairs are :math:`(\alpha, \beta)` and :math:`(i\alpha, i\beta)` with
+    :math:`\arg\beta - \arg\alpha = \arg Z`, :math:`\arg\alpha + \arg\beta = \arg Z'` (cosines
+    :math:`(|Z| \pm |Z'|)/2`, the orientations kept), and each angle is :math:`2\arcsin(|x - y|/2)` of its
+    unit vectors: with :math:`D = \bar\alpha u - \bar\beta v`, :math:`|x_1 - y_1| = |\operatorname{Re}D|` and
+    :math:`|x_2 - y_2| = |\operatorname{Im}D|`.  Accurate for small angles (no ``arccos`` near 1); the same
+    angles as :func:`grassmann_log`, without its SVD.  ``Z`` also gives the rotation of the plane,
+    :math:`Y(1) = Y_2R(\arg Z)` for the horizontal geodesic.  Leading axes broadcast.
+    """
+    u, v = np.asarray(u), np.asarray(v)
+    Z = np.sum(np.conj(u) * v, axis=-1) if u.ndim > 1 else v @ np.conj(u)
+    Zp = np.sum(u * v, axis=-1) if u.ndim > 1 else v @ u
+    arg_Z = np.arctan2(Z.imag, Z.real)
+    half = np.arctan2(Zp.imag, Zp.real)
+    half -= arg_Z
+    half *= -0.5                                                          # -arg alpha; -arg beta = -arg alpha - arg Z
+    D = np.exp(1j * half)[..., None] * u
+    D -= np.exp(1j * (half - arg_Z))[..., None] * v
+    chords = np.empty(D.shape[:-1] + (2,))
+    chords[..., 0] = np.sum(D.real ** 2, axis=-1)
+    chords[..., 1] = np.sum(D.imag ** 2, axis=-1)
+    np.sqrt(chords, out=chords)
+    chords *= 0.5
+    return 2.0 * np.arcsin(np.minimum(chords, 1.0, out=chords)), Z

@@ -19,7 +19,7 @@ import numpy as np
 from .. import _kernels as kern
 from .._validation import as_polygon, as_vertex_field, check_closed
 
-__all__ = ["lift", "lift_velocity", "velocity_from_lift", "basic_mapping", "closed_frame", "frame_velocity",
+__all__ = ["lift", "unit_lift", "lift_velocity", "velocity_from_lift", "basic_mapping", "closed_frame", "frame_velocity",
            "velocity_from_frame"]
 
 
@@ -32,8 +32,55 @@ def planar_polygon(c, name, closed=True):
 
 
 def complex_edges(c, closed=True):
-    e = kern.edges(c, closed)
-    return e[:, 0] + 1j * e[:, 1]
+    """The edges of validated planar polygons ``(..., n, 2)`` as complex numbers, ``(..., n)`` (``n - 1`` if open)."""
+    z = np.ascontiguousarray(c, dtype=float).view(complex)[..., 0]          # no copy for a C-ordered float array
+    if not closed:
+        return z[..., 1:] - z[..., :-1]
+    e = np.empty_like(z)
+    np.subtract(z[..., 1:], z[..., :-1], out=e[..., :-1])
+    np.subtract(z[..., 0], z[..., -1], out=e[..., -1])
+    return e
+
+
+def unit_lift(e, L=None):
+    r"""``(u, L)`` of the complex edges ``e`` (``(..., n)``) of closed polygons: the lift as a unit frame, and the length.
+
+    :math:`u = \sqrt{2e/L}` is the lift scaled to :math:`\sum_i|u_i|^2 = 2`, i.e. the frame
+    :math:`Y = (\operatorname{Re}u, \operatorname{Im}u)` of :func:`frame_of_lift`, and :math:`r = \sqrt{2L}`.
+    ``L`` (the length, if known) saves one pass.
+    """
+    if L is None:
+        L = np.abs(e).sum(axis=-1)
+    scale = 2.0 / L if isinstance(L, float) else (2.0 / np.asarray(L))[..., None]
+    u = e * scale
+    return np.sqrt(u, out=u), L
+
+
+def checked_edges(c, closed=True):
+    """``(e, L)``: the complex edges and the length of a clean planar polygon, or ``None`` if it is not clean.
+
+    Clean: a C-ordered float64 array ``(n, 2)`` (``n >= 3`` closed, ``>= 2`` open) whose shortest edge
+    exceeds ``1e-14`` times its length (which proves every vertex finite: each enters an edge).  This
+    is stricter than :func:`curvelib._validation.as_polygon`, so anything it accepts passes the full
+    validation too; for anything else the caller runs the full validation, which names the problem.
+    """
+    if not (type(c) is np.ndarray and c.dtype == _FLOAT and c.ndim == 2 and c.shape[1] == 2
+            and c.shape[0] >= (3 if closed else 2) and c.flags.c_contiguous):
+        return None
+    with np.errstate(all="ignore"):
+        z = c.view(complex)[:, 0]
+        if closed:
+            e = np.empty_like(z)
+            np.subtract(z[1:], z[:-1], out=e[:-1])
+            e[-1] = z.item(0) - z.item(-1)
+        else:
+            e = z[1:] - z[:-1]
+        ell = np.abs(e)
+        total, shortest = float(np.add.reduce(ell)), float(np.minimum.reduce(ell))
+    return (e, total) if shortest > 1e-14 * total and total < np.inf else None
+
+
+_FLOAT = np.dtype(np.float64)
 
 
 def raw_lift(c, closed=True):

@@ -8,12 +8,15 @@ lift.  For closed curves the frame products enter through :math:`M(s) = \sum_i s
 - **Sweep**: for a rotation :math:`R(\varphi)` the pattern maximising :math:`\operatorname{tr}(R^TM(s))` is
   explicit, :math:`s_i = \operatorname{sign}\operatorname{Re}(e^{-i\varphi}z_i)` with
   :math:`z_i = (m_{00}+m_{11}) + i(m_{10}-m_{01})`; it changes only at the :math:`2n` angles where some
-  :math:`\operatorname{Re}(e^{-i\varphi}z_i)` vanishes, so :math:`2n` candidates cover every rotation, and
-  consecutive candidates differ in one sign: their matrices follow by a cumulative sum
-  (:class:`Sweep`, O(n log n) for all of them, batched over leading axes, e.g. all starting points).
+  :math:`\operatorname{Re}(e^{-i\varphi}z_i)` vanishes, so :math:`2n` candidates cover every rotation (``n``
+  up to the sign of the whole pattern), and consecutive candidates differ in one sign: their matrices
+  follow by a cumulative sum (:class:`Sweep`, O(n log n) for all of them, batched over leading axes,
+  e.g. all starting points).
 """
 
 from __future__ import annotations
+
+import math
 
 import numpy as np
 
@@ -43,52 +46,48 @@ def all_patterns(n: int, first_positive: bool = False) -> np.ndarray:
 
 
 class Sweep:
-    r"""The :math:`2n` sweep candidates of edge values ``values`` (``(..., n, p)``) for the phases ``z`` (``(..., n)``).
+    r"""The sweep candidates of edge values ``values`` (``(..., n, p)``, real or complex) for the phases ``z`` (``(..., n)``).
 
-    ``totals`` (``(..., 2n, p)``) holds :math:`\sum_i s_i\,\mathrm{values}_i` for each candidate
-    pattern, in the order of the arcs of :math:`\varphi`; :meth:`pattern` returns a candidate's signs.
+    Candidate patterns are :math:`s_i(\varphi) = \operatorname{sign}\operatorname{Re}(e^{-i\varphi}z_i)`.
+    Over :math:`\varphi \in (-\pi/2, \pi/2]` the sign of edge ``i`` flips once, where :math:`\varphi` crosses
+    :math:`\arg z_i + \pi/2` modulo :math:`\pi`; so the ``n`` patterns of the half turn follow from the
+    one at :math:`-\pi/2` by flipping the edges in the order of those angles (one sort, one cumulative
+    sum), and the other half turn gives their negatives.  ``symmetric=True`` keeps the ``n`` patterns of
+    the half turn only, for costs that do not change when every sign flips (modulo rotations, where
+    :math:`-Y = YR(\pi)`).
+
+    ``totals`` (``(..., C, p)``, ``C = n`` if ``symmetric`` else ``2n``) holds :math:`\sum_i s_i\,\mathrm{values}_i`
+    of each candidate; :meth:`pattern` returns a candidate's signs.  Batched over the leading axes
+    (all starting points, all shapes of a chunk).
     """
 
-    def __init__(self, z, values):
+    def __init__(self, z, values, symmetric: bool = False):
         z, values = np.asarray(z), np.asarray(values)
-        lead = z.shape[:-1]
-        n = z.shape[-1]
-        p = values.shape[-1]
-        z, values = z.reshape(-1, n), values.reshape(-1, n, p)
-        B = len(z)
-        rows = np.arange(B)
-        angle = np.angle(z)
-        # crossing arg z_i + pi/2 counter-clockwise turns s_i from + to -; crossing arg z_i - pi/2 from - to +
-        # (angles wrapped to [0, 2 pi) by a comparison: the floating-point remainder is several times slower)
-        cuts = np.empty((B, 2 * n))
-        np.add(angle, 0.5 * np.pi, out=cuts[:, :n])
-        np.subtract(angle, 0.5 * np.pi, out=cuts[:, n:])
-        cuts += (cuts < 0) * (2 * np.pi)
-        order = cuts.argsort(axis=1)
-        cuts = np.take_along_axis(cuts, order, 1)
-        gaps = np.empty_like(cuts)
-        np.subtract(cuts[:, 1:], cuts[:, :-1], out=gaps[:, :-1])
-        gaps[:, -1] = cuts[:, 0] + 2 * np.pi - cuts[:, -1]
-        # The signs are evaluated in the middle of the widest arc (far from every cut: several edges may cross at
-        # one angle); every other arc's total follows from it by the cumulative sum of the crossings.
-        first = gaps.argmax(axis=1)
-        mid = cuts[rows, first] + 0.5 * gaps[rows, first]
-        s_first = 2.0 * (np.cos(angle - mid[:, None]) >= 0) - 1.0            # sign Re(exp(-i mid) z_i)
-        signed = np.concatenate([-2.0 * values, 2.0 * values], axis=1)    # -2 at arg z + pi/2, +2 at arg z - pi/2
-        steps = signed.reshape(B * 2 * n, p).take((rows[:, None] * (2 * n) + order[:, 1:]).ravel(), axis=0)
-        prefix = np.empty((B, 2 * n, p))
-        prefix[:, 0] = 0.0
-        np.cumsum(steps.reshape(B, 2 * n - 1, p), axis=1, out=prefix[:, 1:])
-        at_first = (s_first[:, None, :] @ values)[:, 0]
-        prefix += (at_first - prefix[rows, first])[:, None, :]
-        self.n = n
-        self.first, self.s_first = first.reshape(lead), s_first.reshape(lead + (n,))
-        self.edges, self.cuts = (order % n).reshape(lead + (2 * n,)), cuts.reshape(lead + (2 * n,))
-        self.totals = prefix.reshape(lead + (2 * n, p))
+        lead, n, p = z.shape[:-1], z.shape[-1], values.shape[-1]
+        # keys in (-pi, pi]: twice the flip angles; the signs at phi = -pi/2 (just after) are -sign Im z_i
+        square = z * z
+        np.negative(square, out=square)
+        keys = np.arctan2(square.imag, square.real)
+        start = np.sign(z.imag)
+        np.negative(start, out=start)
+        if not start.all():                      # z_i real (or 0): positive for phi in (-pi/2, pi/2), flips last
+            level = start == 0
+            start[level] = np.where(z.real[level] < 0, -1.0, 1.0)
+            keys[level] = np.pi
+        order = keys.argsort(axis=-1)
+        # the values in the order of the flips: one gather from the flattened batch
+        batch = math.prod(lead)
+        flat = order.ravel() if batch == 1 else (order.reshape(batch, n) + np.arange(0, batch * n, n)[:, None]).ravel()
+        steps = (start[..., None] * values).reshape(-1, p).take(flat, axis=0).reshape(lead + (n, p))
+        flipped = np.cumsum(steps, axis=-2)      # candidate k: the edges order[:k + 1] flipped
+        totals = flipped[..., -1:, :] - 2.0 * flipped
+        self.n, self.symmetric = n, symmetric
+        self.start, self.order = start, order
+        self.totals = totals if symmetric else np.concatenate([totals, -totals], axis=-2)
 
     def pattern(self, index, k):
         """The signs ``(n,)`` of candidate ``k`` of the batch entry ``index`` (a tuple over the leading axes)."""
-        edges, first = self.edges[index], int(self.first[index])
-        lo, hi = min(first, k), max(first, k)
-        flips = np.bincount(edges[lo + 1:hi + 1], minlength=self.n) % 2
-        return self.s_first[index] * (1.0 - 2.0 * flips)
+        k = int(k)
+        signs = self.start[index].copy()
+        signs[self.order[index][:k % self.n + 1]] *= -1.0
+        return -signs if k >= self.n else signs
