@@ -56,6 +56,25 @@ def test_the_logarithm_inverts_the_exponential_inside_the_injectivity_radius(rng
         assert log.residual < 1e-13
 
 
+def test_a_hinted_logarithm_is_the_scanned_one(rng, monkeypatch):
+    """The root of a nearby target as a hint: the same geodesic without the scan; a hint near no root is scanned."""
+    for n, length in ((5, 0.8), (40, 2.5), (256, 1.2)):
+        Y1 = frame(rng, n)
+        Y2 = st.stiefel_exp(Y1, tangent(rng, Y1, length))([1.0])[0]
+        near = st.stiefel_exp(Y2, tangent(rng, Y2, 0.02))([1.0])[0]              # a nearby target
+        logs = st.frame_logs((Y1.T @ near)[None])
+        hint = (logs.phi[0], logs.ku[0], logs.kv[0])
+        scanned = st.stiefel_log(Y1, Y2)
+        with monkeypatch.context() as patch:                 # the hint settles it: no scan
+            patch.setattr(st, "_roots", lambda *a, **k: pytest.fail("scanned although the hint found the minimiser"))
+            hinted = st.stiefel_log(Y1, Y2, hint=hint)
+        assert hinted.status == scanned.status == "minimal"
+        assert hinted.distance == pytest.approx(scanned.distance, rel=1e-12)
+        np.testing.assert_allclose(hinted.geodesic.velocity, scanned.geodesic.velocity, atol=1e-10)
+        far = st.stiefel_log(Y1, Y2, hint=(hint[0] + 2.5, 0, 0))                 # no root there: the scan decides
+        assert far.distance == pytest.approx(scanned.distance, rel=1e-12)
+
+
 def test_beyond_pi_the_scan_finds_a_geodesic_at_most_as_long(rng):
     """Past the injectivity radius the generating geodesic need not be the shortest: the scan of every root
     finds one at most as long (and in some pairs strictly shorter), still reaching the target."""

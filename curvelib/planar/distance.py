@@ -421,11 +421,13 @@ def _stiefel_search(cands, m, search):
                              "lower bound is below the best distance: the optimum is not certain")
     top = [int(i) for i in np.argsort(values)[:1 if search == "exhaustive" else 4] if np.isfinite(values[i])]
     if not top:
-        return 0, np.ones(m.shape[1])
+        return 0, np.ones(m.shape[1]), None
     if search == "exhaustive":
-        return top[0] // C, cands.signs((top[0] // C,), top[0] % C)
+        logs, j = where[top[0]]
+        return top[0] // C, cands.signs((top[0] // C,), top[0] % C), (logs.phi[j], logs.ku[j], logs.kv[j])
     starts = [(i // C, cands.signs((i // C,), i % C), values[i], where[i][0].roots([where[i][1]])) for i in top]
-    return min(_descend(m, starts), key=lambda item: item[2])[:2]
+    shift, signs, _, roots = min(_descend(m, starts), key=lambda item: item[2])
+    return shift, signs, roots
 
 
 class _SearchFailure(RuntimeError):
@@ -433,7 +435,11 @@ class _SearchFailure(RuntimeError):
 
 
 def _descend(m, starts, tries=3):
-    """Single-flip descent from each start ``(shift, signs, distance, roots)``, all starts at once."""
+    """Single-flip descent from each start ``(shift, signs, distance, roots)``, all starts at once.
+
+    Each trial's logarithm starts from its parent's root (a flip moves ``M`` by one edge's share).
+    Returns ``(shift, signs, distance, (phi, ku, kv))`` per start.
+    """
     n = m.shape[1]
     shifts = np.array([s for s, _, _, _ in starts])
     signs = np.array([s for _, s, _, _ in starts])
@@ -450,7 +456,7 @@ def _descend(m, starts, tries=3):
         change = -2.0 * signs[idx] * np.einsum("ak,aik->ai", grad, mk)      # first-order change of each flip
         picks = np.argsort(change, axis=1)[:, :tries]
         flipped = roots[0][idx].reshape(-1, 1, 4) - 2.0 * (signs[idx][rows, picks][..., None] * mk[rows, picks])
-        logs = frame_logs(flipped.reshape(-1, 2, 2))
+        logs = frame_logs(flipped.reshape(-1, 2, 2), hint=tuple(np.repeat(r[idx], tries) for r in roots[1:4]))
         trial = np.where(np.isfinite(logs.length), logs.length, np.inf).reshape(len(idx), tries)
         j = np.argmin(trial, axis=1)
         better = trial[rows[:, 0], j] < dist[idx] - 1e-13
@@ -462,7 +468,8 @@ def _descend(m, starts, tries=3):
                 for field_, value in zip(roots, new):
                     field_[a] = value[0]
         active[idx[~better]] = False
-    return [(int(s), sg, float(d)) for s, sg, d in zip(shifts, signs, dist)]
+    return [(int(s), sg, float(d), (roots[1][a], roots[2][a], roots[3][a]))
+            for a, (s, sg, d) in enumerate(zip(shifts, signs, dist))]
 
 
 def _closed(c1, c2, scale_invariant, modulo_rotations, modulo_scaling, modulo_starting_point, search, check_collapse,
@@ -485,11 +492,11 @@ def _closed(c1, c2, scale_invariant, modulo_rotations, modulo_scaling, modulo_st
         m = edge_products(Y1[None], rolled)                                      # (S, n, 4)
         cands = _Candidates(m, search)
         try:
-            shift, signs = _stiefel_search(cands, m, search)
+            shift, signs, hint = _stiefel_search(cands, m, search)
         except _SearchFailure as exc:
             return PlanarDistance(np.nan, "not_converged", str(exc), "stiefel", search, np.ones(n), 0, np.eye(2), 1.0,
                                   c1, c2, True, scale_invariant, lambda: (np.zeros_like(c1), None))
-        log = stiefel_log(Y1, signs[:, None] * rolled[shift])
+        log = stiefel_log(Y1, signs[:, None] * rolled[shift], hint=hint)
         frames, frame_dist = log.geodesic, log.distance
         status = "converged" if log.success else "not_converged"
         message = f"closed form on the Stiefel manifold ({log.message})" if log.success else log.message

@@ -392,6 +392,25 @@ def _roots(c, ku, kv, grid, prune=False):
     return item, x, gx, _squared_length(theta_p, theta_q, a)
 
 
+def _hinted_roots(c, ku, kv, phi0):
+    """Roots of ``g`` in one grid cell either side of the angles ``phi0`` (``(K,)``): ``(item, phi, g, length^2)``.
+
+    For targets close to one whose root is known (a sign flip of one edge, the same frames to round-off):
+    two evaluations bracket the moved root and vectorised safeguarded Newton refines it.  Items without a
+    sign change in the bracket are left out (the caller scans them).
+    """
+    width = _TWO_PI / GRID
+    lo, hi = phi0 - width, phi0 + width
+    g = _scalar(np.stack([lo, hi], -1), c, ku, kv, quat.NUMPY)[0]
+    with np.errstate(invalid="ignore"):
+        item = np.flatnonzero((g[:, 0] * g[:, 1] <= 0) & np.isfinite(g[:, 0]) & np.isfinite(g[:, 1]))
+    ck = tuple(v[item, 0] for v in c)
+    x = _newton(lambda z: _scalar(z, ck, ku, kv, quat.NUMPY, True)[:2], lo[item], hi[item], g[item, 0], quat.NUMPY,
+                np.any)
+    gx, theta_p, theta_q, a = _scalar(x, ck, ku, kv, quat.NUMPY)
+    return item, x, gx, _squared_length(theta_p, theta_q, a)
+
+
 def _branch_log(p, k, xp):
     r"""Vector part of the logarithm on branch ``k`` of the unit quaternion ``p``.
 
@@ -411,10 +430,12 @@ class ReducedLogs:
     Attributes: ``length`` (K,) (``nan`` where none was found), ``a`` (K,), ``u, v`` (K, 3), ``code``
     (K,): 0 = shorter than pi (minimal), 1 = the shortest geodesic with :math:`|u|, |v| < 2\pi`,
     longer than pi, 2 = none found; ``phi, ku, kv`` (K,), the root and the branches of the
-    logarithms; :attr:`residual` the largest entry of the reduced endpoint error.
+    logarithms; :attr:`residual` the largest entry of the reduced endpoint error.  ``hint``
+    (``(phi, ku, kv)``, each ``(K,)`` or scalar) are roots of nearby targets, tried first
+    (:func:`_hinted_roots`); only a geodesic shorter than pi is taken from them.
     """
 
-    def __init__(self, M, N, grid=GRID, prune=False):
+    def __init__(self, M, N, grid=GRID, prune=False, hint=None):
         self.M, self.N = M, N
         K = len(M)
         T = np.concatenate([M, N], -2)                                        # (K, 4, 2)
@@ -427,6 +448,16 @@ class ReducedLogs:
         consts = [x[:, None] for x in (P0[0], P0[1], P0[2] ** 2 + P0[3] ** 2, q0[0], q0[1], q0[2] ** 2 + q0[3] ** 2)]
         best = np.full(K, np.inf)
         choice = np.zeros((K, 3))                              # phi, ku, kv
+        if hint is not None:
+            # a root near the hinted one that is shorter than pi is the unique minimiser (injectivity radius
+            # pi): certified without the scan; the other items are scanned below
+            phi0, ku0, kv0 = (np.broadcast_to(np.asarray(x), (K,)) for x in hint)
+            for ku, kv in {(int(a), int(b)) for a, b in zip(ku0, kv0)}:
+                sel = np.flatnonzero((ku0 == ku) & (kv0 == kv))
+                item, phi, g, L2 = _hinted_roots([x[sel] for x in consts], ku, kv, phi0[sel].astype(float))
+                ok = (np.abs(g) < 1e-9) & (L2 < np.pi ** 2)
+                item = sel[item[ok]]
+                best[item], choice[item, 0], choice[item, 1], choice[item, 2] = L2[ok], phi[ok], ku, kv
         for branches in ([(0, 0)], [(-1, 0), (0, -1), (-1, -1)]):
             todo = np.flatnonzero(~(best < np.pi ** 2))
             if todo.size == 0:
@@ -504,10 +535,13 @@ def distance_gradient(M, phi, ku, kv, far, h=1e-7):
     return (dL_M - ratio[:, None] * dg_M).reshape(K, 2, 2)
 
 
-def frame_logs(M, *, grid: int = GRID) -> ReducedLogs:
-    """:class:`ReducedLogs` of frames with :math:`M = Y_1^TY_2` (``(K, 2, 2)``), ``N`` from ``M``, ranking accuracy (pruned scan)."""
+def frame_logs(M, *, grid: int = GRID, hint=None) -> ReducedLogs:
+    """:class:`ReducedLogs` of frames with :math:`M = Y_1^TY_2` (``(K, 2, 2)``), ``N`` from ``M``, ranking accuracy (pruned scan).
+
+    ``hint``: ``(phi, ku, kv)`` of nearby targets' roots (``(K,)`` each), tried first (:class:`ReducedLogs`).
+    """
     M = np.asarray(M, dtype=float)
-    return ReducedLogs(M, _sqrt_psd(np.eye(2) - np.swapaxes(M, -1, -2) @ M), grid, prune=True)
+    return ReducedLogs(M, _sqrt_psd(np.eye(2) - np.swapaxes(M, -1, -2) @ M), grid, prune=True, hint=hint)
 
 
 def frame_distance(M, *, grid: int = GRID):
@@ -557,7 +591,7 @@ class StiefelLog:
         return self.status in ("minimal", "shortest")
 
 
-def stiefel_log(Y1, Y2, *, grid: int = GRID, tol: float = 1e-10) -> StiefelLog:
+def stiefel_log(Y1, Y2, *, grid: int = GRID, tol: float = 1e-10, hint=None) -> StiefelLog:
     r"""The Riemannian logarithm of :math:`V_2(\mathbb R^n)` with the Euclidean metric: the shortest geodesic from ``Y1`` to ``Y2``.
 
     Parameters
@@ -568,6 +602,9 @@ def stiefel_log(Y1, Y2, *, grid: int = GRID, tol: float = 1e-10) -> StiefelLog:
         Angles on which the scalar equation is scanned (module docstring).
     tol : float
         Largest accepted endpoint error.
+    hint : tuple, optional
+        ``(phi, ku, kv)``, the root of a nearby target (:attr:`ReducedLogs.phi`, ...): a geodesic found
+        near it that is shorter than pi is the answer (the unique minimiser) without the scan.
 
     Returns
     -------
@@ -594,7 +631,7 @@ def stiefel_log(Y1, Y2, *, grid: int = GRID, tol: float = 1e-10) -> StiefelLog:
         raise ValueError(f"stiefel_log needs n >= 4 rows (frames of R^n), got n = {len(Y1)}")
     M = Y1.T @ Y2
     Q, N = polar_complement(Y1, Y2 - Y1 @ M)
-    logs = ReducedLogs(M[None], N[None], grid)
+    logs = ReducedLogs(M[None], N[None], grid, hint=hint)
     length, code = logs.length, logs.code
     geo = StiefelGeodesic(Y1, Q, float(logs.a[0]), logs.u[0], logs.v[0])
     residual = float(np.abs(geo([1.0])[0] - Y2).max()) if np.isfinite(length[0]) else np.inf
