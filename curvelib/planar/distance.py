@@ -262,15 +262,20 @@ def _open(c1, c2, scale_invariant, modulo_rotations, modulo_scaling, edges):
     else:
         s = np.where(np.real(z) >= 0, 1.0, -1.0)
     x1, x2 = w1, s * w2
-    scale = 1.0
+    scale, (r1, r2) = 1.0, (np.sqrt(2 * L) for _, L in edges)                  # r^2 = 2 length
     if modulo_scaling:
-        ratio = np.sqrt(np.sum(np.abs(x1) ** 2) / np.sum(np.abs(x2) ** 2))   # r1 / r2
-        x2, scale = x2 * ratio, ratio**2
-    dx0, dist = sphere_log(x1, x2, weight, flat=not scale_invariant)
+        x2, scale, r2 = x2 * (r1 / r2), (r1 / r2) ** 2, r1
+    flat = not scale_invariant
+    dist = sphere_log(x1, x2, weight, flat=flat, radii=(r1, r2), velocity=False)[1]
     space = "sphere" if scale_invariant else "cone over sphere"
+
+    def velocity():
+        dx0 = sphere_log(x1, x2, weight, flat=flat, radii=(r1, r2))[0]
+        return velocity_from_lift(w1, dx0, closed=False), None
+
     return PlanarDistance(dist, "converged", "closed form on the " + ("line times the sphere of lifts" if scale_invariant
                           else "flat space of lifts"), space, "explicit", s, 0, rotation, scale, c1, c2, False,
-                          scale_invariant, lambda: (velocity_from_lift(w1, dx0, closed=False), None))
+                          scale_invariant, velocity)
 
 
 # ---------------------------------------------------------------------------------------------- closed curves

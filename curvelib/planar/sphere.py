@@ -37,21 +37,27 @@ def sphere_coefficients(xx, xd, dd, tau, flat=False):
     return growth * (np.cos(omega * tau) - rho * sinc), growth * sinc
 
 
-def sphere_log(x1, x2, weight, *, flat=False):
+def sphere_log(x1, x2, weight, *, flat=False, radii=None, velocity=True):
     r"""``(dx0, distance)``: the initial velocity at ``x1`` of the geodesic reaching ``x2`` at t = 1, and its length.
 
     ``x1, x2`` are complex arrays (one value per edge) with quadrature weight ``weight``.  For
     :math:`G` the distance is :math:`2\sqrt{\log^2(r_2/r_1) + \varphi^2}` with :math:`\varphi` the
-    angle between :math:`y_1` and :math:`y_2`; ``flat=True``: :math:`\sqrt2\,|x_2 - x_1|`.
+    angle between :math:`y_1` and :math:`y_2`; ``flat=True``: :math:`\sqrt2\,|x_2 - x_1|`.  ``radii``:
+    :math:`(r_1, r_2)` if known (:math:`r^2 = 2\ell_c`); ``velocity=False`` returns ``(None, distance)``.
     """
     if flat:
         dx0 = x2 - x1
-        return dx0, float(np.sqrt(2 * weight * np.sum(np.abs(dx0) ** 2)))
-    r1, r2 = np.sqrt(weight * np.sum(np.abs(x1) ** 2)), np.sqrt(weight * np.sum(np.abs(x2) ** 2))
-    y1, y2 = x1 / r1, x2 / r2
-    cos_phi = weight * np.sum(np.real(np.conj(y1) * y2))
-    normal = y2 - cos_phi * y1
-    sin_phi = float(np.sqrt(weight * np.sum(np.abs(normal) ** 2)))
+        return dx0 if velocity else None, float(np.sqrt(2 * weight * np.vdot(dx0, dx0).real))
+    if radii is None:
+        radii = (np.sqrt(weight * np.vdot(x1, x1).real), np.sqrt(weight * np.vdot(x2, x2).real))
+    r1, r2 = float(radii[0]), float(radii[1])
+    cos_phi = weight * np.vdot(x1, x2).real / (r1 * r2)
+    # the sine from the normal part, accurate for small angles
+    normal = x2 * (1.0 / r2)
+    normal -= x1 * (cos_phi / r1)
+    sin_phi = float(np.sqrt(weight * np.vdot(normal, normal).real))
     phi, log_ratio = float(np.arctan2(sin_phi, cos_phi)), float(np.log(r2 / r1))
-    tangent = normal * (phi / sin_phi) if sin_phi > 0 else 0.0 * y1
+    if not velocity:
+        return None, 2.0 * float(np.hypot(log_ratio, phi))
+    tangent = normal * (phi / sin_phi) if sin_phi > 0 else 0.0 * x1
     return log_ratio * x1 + r1 * tangent, 2.0 * float(np.hypot(log_ratio, phi))

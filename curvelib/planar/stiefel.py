@@ -603,7 +603,7 @@ def stiefel_log(Y1, Y2, *, grid: int = GRID, tol: float = 1e-10, hint=None) -> S
     tol : float
         Largest accepted endpoint error.
     hint : tuple, optional
-        ``(phi, ku, kv)``, the root of a nearby target (:attr:`ReducedLogs.phi`, ...): a geodesic found
+        ``(phi, ku, kv)``, the root of a nearby target (``ReducedLogs.phi``, ...): a geodesic found
         near it that is shorter than pi is the answer (the unique minimiser) without the scan.
 
     Returns
