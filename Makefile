@@ -49,6 +49,7 @@ verify: $(VERIFY)
 # The reader's command: no mutant suite (the ledger page says when its kill matrix is not from
 # these sources); `make test` runs the verification first, so its book shows the kill matrix.
 book: $(STAMP)
+	MPLBACKEND=Agg OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python book/_ext/execute_notebooks.py .
 	MPLBACKEND=Agg $(BIN)/jupyter-book build . --all --warningiserror --keep-going
 	@echo "The book is in $(CURDIR)/_build/html: open $(CURDIR)/_build/html/index.html, or run 'make serve'"
 

@@ -7,7 +7,9 @@ only_build_toc_files: true
 exclude_patterns: [_build, .venv, .pytest_cache, .hypothesis, "**.ipynb_checkpoints", README.md, tests, benchmarks, curvelib, .ci, .github]
 
 execute:
-  execute_notebooks: force   # every build runs every notebook
+  # `make book` runs every notebook first, on all cores, into the cache read here
+  # (book/_ext/execute_notebooks.py clears it, so every build runs every notebook once)
+  execute_notebooks: cache
   timeout: 300               # seconds per cell
   allow_errors: false
   raise_on_error: true       # a failing cell fails the build

@@ -328,14 +328,10 @@ def align_lifts(u, vs, *, modulo_starting_point: bool = False, search: str = "sw
     else:
         sweep = Sweep(values[..., 0], values, symmetric=True)
         totals = sweep.totals                                                       # (m, S, C, 2)
-    size = np.abs(totals)
-    plus, minus = size[..., 0] + size[..., 1], size[..., 0] - size[..., 1]      # twice the cosines
-    plus *= 0.5
-    minus *= 0.5
-    np.minimum(plus, 1.0, out=plus)                                             # round-off
-    np.clip(minus, -1.0, 1.0, out=minus)
-    cost = np.arccos(plus, out=plus) ** 2
-    cost += np.arccos(minus, out=minus) ** 2
+    cosines = np.abs(totals) @ _HALF_SUM_DIFFERENCE                             # (|Z| + |Z'|, |Z| - |Z'|) / 2
+    np.clip(cosines, -1.0, 1.0, out=cosines)                                    # round-off
+    angles = np.arccos(cosines, out=cosines)
+    cost = np.einsum("...k,...k->...", angles, angles)
     C = cost.shape[-1]
     best = cost.reshape(m, -1).argmin(axis=1)
     shifts, k = best // C, best % C
@@ -351,6 +347,9 @@ def align_lifts(u, vs, *, modulo_starting_point: bool = False, search: str = "sw
     aligned = signs * rolled[rows, shifts]
     theta, Z = lift_angles(u, aligned)
     return shifts, signs, aligned, theta, Z
+
+
+_HALF_SUM_DIFFERENCE = np.array([[0.5, 0.5], [0.5, -0.5]])
 
 
 def _cyclic(n):
