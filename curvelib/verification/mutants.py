@@ -160,9 +160,9 @@ MUTANTS = [
            "planar/signs.py", "keys = np.arctan2(square.imag, square.real)", "keys = np.arctan2(z.imag, z.real)"),
     Mutant("lift-angles-no-reflection", "the principal vectors ignore the reflection part Z' of Y1^T Y2",
            "planar/grassmann.py", "    half = np.arctan2(Zp.imag, Zp.real)\n", "    half = 0.0 * np.arctan2(Zp.imag, Zp.real)\n"),
-    Mutant("grassmann-cost-rotation-only", "the sign search modulo rotations ranks candidates by |Z| alone",
+    Mutant("grassmann-cost-drops-reflection", "the sign search modulo rotations drops |Z'| from the second angle",
            "planar/distance.py", "cosines = np.abs(totals) @ _HALF_SUM_DIFFERENCE",
-           "cosines = np.abs(totals) @ np.array([[0.5, 0.5], [0.0, 0.0]])"),
+           "cosines = np.abs(totals) @ np.array([[0.5, 0.5], [0.5, 0.0]])"),
     # Theorem 2.8 for smooth curves
     Mutant("thm28-Dsu2-term", "coefficient 0.45 instead of 1/2 on |D_s c_t|^2 D_s c in Theorem 2.8", "smooth.py",
            "- 0.5 * np.einsum(\"ij,ij->i\", ds_u, ds_u)[:, None] * ds_c", "- 0.45 * np.einsum(\"ij,ij->i\", ds_u, ds_u)[:, None] * ds_c"),
