@@ -46,7 +46,7 @@ from .grassmann import grassmann_log, lift_angles, oriented_angles
 from .lift import checked_edges, complex_edges, unit_lift, velocity_from_frame, velocity_from_lift
 from .signs import Sweep, all_patterns, edge_products, rotation_phases
 from .sphere import sphere_log
-from .stiefel import distance_gradient, frame_logs, stiefel_exp, stiefel_log
+from .stiefel import NearbyLogs, distance_gradient, frame_logs, stiefel_exp, stiefel_log
 
 __all__ = ["planar_distance", "PlanarDistance", "EXHAUSTIVE_UP_TO", "distances_to", "grassmann_alignment", "align_lifts"]
 
@@ -414,7 +414,12 @@ def _stiefel_search(cands, m, search):
     while pos < len(order) and bound[order[pos]] < best + 1e-7:    # bounds may err by ~1e-8 (arccos near 1)
         chunk = order[pos:pos + 8]
         pos += 8
-        logs = frame_logs(flat[chunk].reshape(-1, 2, 2))
+        if pos == 8:
+            logs = frame_logs(flat[chunk].reshape(-1, 2, 2))
+        else:                                                      # later chunks: from the best root so far
+            logs_, j = where[int(order[np.argmin(values[order[:pos - 8]])])]
+            hint = tuple(np.repeat(x[j], len(chunk)) for x in (logs_.phi, logs_.ku, logs_.kv))
+            logs = NearbyLogs(flat[chunk].reshape(-1, 2, 2), hint)
         d = logs.length
         values[chunk] = np.where(np.isfinite(d), d, np.inf)
         failed.extend(chunk[~np.isfinite(d)])
@@ -460,7 +465,7 @@ def _descend(m, starts, tries=3):
         change = -2.0 * signs[idx] * np.einsum("ak,aik->ai", grad, mk)      # first-order change of each flip
         picks = np.argsort(change, axis=1)[:, :tries]
         flipped = roots[0][idx].reshape(-1, 1, 4) - 2.0 * (signs[idx][rows, picks][..., None] * mk[rows, picks])
-        logs = frame_logs(flipped.reshape(-1, 2, 2), hint=tuple(np.repeat(r[idx], tries) for r in roots[1:4]))
+        logs = NearbyLogs(flipped.reshape(-1, 2, 2), tuple(np.repeat(r[idx], tries) for r in roots[1:4]))
         trial = np.where(np.isfinite(logs.length), logs.length, np.inf).reshape(len(idx), tries)
         j = np.argmin(trial, axis=1)
         better = trial[rows[:, 0], j] < dist[idx] - 1e-13

@@ -55,7 +55,7 @@ from scipy.optimize import brentq
 from . import _quaternions as quat
 
 __all__ = ["StiefelGeodesic", "StiefelLog", "stiefel_exp", "stiefel_log", "frame_distance", "polar_complement",
-           "reduced_frame_distance", "ReducedLogs", "frame_logs", "distance_gradient"]
+           "reduced_frame_distance", "ReducedLogs", "NearbyLogs", "frame_logs", "distance_gradient"]
 
 #: Angles of the grid on which the scalar equation of the logarithm is scanned for sign changes.
 GRID = 64
@@ -136,6 +136,12 @@ class StiefelGeodesic:
         """The frames at times ``t`` (T,): shape ``(T, n, 2)``; O(n) per time."""
         R = reduced_frames(self.a, self.u, self.v, t)                       # (T, 4, 2)
         return self.Y0 @ R[:, :2] + self.Q @ R[:, 2:]
+
+    def end(self) -> np.ndarray:
+        """The frame at ``t = 1`` (``(n, 2)``), the reduced frame in Python floats."""
+        first, second = _reduced_columns(tuple(self.u.tolist()), tuple(self.v.tolist()), self.a, quat.MATH)
+        R = np.array([first, second]).T                                     # (4, 2)
+        return self.Y0 @ R[:2] + self.Q @ R[2:]
 
     def row_norms(self, t) -> np.ndarray:
         r""":math:`|Y_i(t)|^2` of every row at times ``t``: shape ``(T, n)`` (:math:`|Y_i|^2/2` is edge ``i``'s share of the length)."""
@@ -244,12 +250,49 @@ def stiefel_exp(Y0, dY0) -> StiefelGeodesic:
 
 # ---------------------------------------------------------------------------------------------- logarithm
 
-def _sqrt_psd(C):
-    """Symmetric square roots of symmetric positive semidefinite 2x2 matrices ``(..., 2, 2)``, in closed form."""
-    det = np.clip(C[..., 0, 0] * C[..., 1, 1] - C[..., 0, 1] * C[..., 1, 0], 0.0, None)
-    sd = np.sqrt(det)
-    scale = np.sqrt(np.clip(C[..., 0, 0] + C[..., 1, 1] + 2 * sd, 0.0, None))
-    return (C + sd[..., None, None] * np.eye(2)) / np.where(scale > 0, scale, 1.0)[..., None, None]
+def _completion(m, xp):
+    r"""The completion :math:`N = (I - M^TM)^{1/2}` of ``M`` given by its entries ``m = (m00, m01, m10, m11)``: ``(n00, n01, n11)``.
+
+    Floats or arrays; the square root of the symmetric positive semidefinite 2x2 matrix in closed form
+    (:math:`(C + \sqrt{\det C}\,I)/\sqrt{\operatorname{tr}C + 2\sqrt{\det C}}`).
+    """
+    m00, m01, m10, m11 = m
+    c00, c01, c11 = 1.0 - m00 * m00 - m10 * m10, -(m00 * m01 + m10 * m11), 1.0 - m01 * m01 - m11 * m11
+    sd = xp.sqrt(xp.maximum(c00 * c11 - c01 * c01, 0.0))
+    scale = xp.sqrt(xp.maximum(c00 + c11 + 2.0 * sd, 0.0))
+    scale = xp.where(scale > 0, scale, 1.0)
+    return (c00 + sd) / scale, c01 / scale, (c11 + sd) / scale
+
+
+def _target_equation(m, xp, far=None):
+    """``(far, c)`` of the reduced target ``[M; N]``, ``N`` the :func:`_completion` of ``M`` (entries ``m``): for :func:`_scalar`.
+
+    ``far`` (the branch of :func:`_constants`) is decided from the target unless given.
+    """
+    n00, n01, n11 = _completion(m, xp)
+    t1, t2 = (m[0], m[2], n00, n01), (m[1], m[3], n01, n11)              # the columns of [M; N]
+    if far is None:
+        far = _far(t1, t2, xp)
+    return far, _equation(t1, t2, far, xp)[2]
+
+
+def _completed(M):
+    """``N`` of :func:`_completion` for ``M`` of shape ``(K, 2, 2)``."""
+    n00, n01, n11 = _completion(tuple(M.reshape(-1, 4).T), quat.NUMPY)
+    return np.stack([n00, n01, n01, n11], -1).reshape(M.shape)
+
+
+def _far(t1, t2, xp):
+    """Whether :math:`t_2\bar t_1` is near :math:`-i` (the branch of :func:`curvelib.planar._quaternions.rotation_taking_i_to`)."""
+    w1 = t2[1] * t1[0] - t2[0] * t1[1] - t2[3] * t1[2] + t2[2] * t1[3]          # i-part of t2 conj(t1)
+    dot = t1[0] * t2[0] + t1[1] * t2[1] + t1[2] * t2[2] + t1[3] * t2[3]
+    return w1 < -0.5 * xp.sqrt(xp.maximum(1.0 - dot * dot, 0.0))
+
+
+def _equation(t1, t2, far, xp):
+    """``(P0, q0, c)``: :func:`_constants` and the constants ``c`` of :func:`_scalar` for the columns ``t1, t2``."""
+    P0, q0 = _constants(t1, t2, far, xp)
+    return P0, q0, (P0[0], P0[1], P0[2] * P0[2] + P0[3] * P0[3], q0[0], q0[1], q0[2] * q0[2] + q0[3] * q0[3])
 
 
 def _constants(t1, t2, far, xp):
@@ -315,10 +358,14 @@ def _squared_length(theta_p, theta_q, a):
     return 2 * theta_p * theta_p + 2 * theta_q * theta_q - 2 * a * a
 
 
-def _newton(fun, lo, hi, glo, xp, anything):
-    """Safeguarded Newton steps for a root of ``fun`` (returning ``(g, g')``) in the bracket ``[lo, hi]``."""
+def _newton(fun, lo, hi, glo, xp, anything, ghi=None):
+    """Safeguarded Newton steps for a root of ``fun`` (returning ``(g, g')``) in the bracket ``[lo, hi]``.
+
+    ``glo`` (and ``ghi``, if known) are the values at the ends.
+    """
     x = 0.5 * (lo + hi)
-    ghi = fun(hi)[0]
+    if ghi is None:
+        ghi = fun(hi)[0]
     secant = lo - glo * (hi - lo) / xp.where(ghi != glo, ghi - glo, 1.0)
     x = xp.where((secant > lo) & (secant < hi), secant, x)
     for _ in range(40):
@@ -392,23 +439,55 @@ def _roots(c, ku, kv, grid, prune=False):
     return item, x, gx, _squared_length(theta_p, theta_q, a)
 
 
-def _hinted_roots(c, ku, kv, phi0):
-    """Roots of ``g`` in one grid cell either side of the angles ``phi0`` (``(K,)``): ``(item, phi, g, length^2)``.
+def _hinted_root(c, ku, kv, phi0):
+    """A root of ``g`` near ``phi0``, for a target near one whose root ``phi0`` is known: ``(phi, g, length^2)`` or ``None``.
 
-    For targets close to one whose root is known (a sign flip of one edge, the same frames to round-off):
-    two evaluations bracket the moved root and vectorised safeguarded Newton refines it.  Items without a
-    sign change in the bracket are left out (the caller scans them).
+    A sign flip of one edge moves the target (and its root) a little: Newton's method from ``phi0``;
+    if it does not settle within a few steps, safeguarded Newton in a bracket of one grid cell either
+    side.  All in Python floats (``c`` a tuple of floats).  Any root serves: the caller accepts it only if
+    it is shorter than pi, which makes it the unique minimiser.  ``None`` if neither finds a root.
     """
+    x = phi0
+    for _ in range(8):
+        g, dg = _scalar(x, c, ku, kv, quat.MATH, True)[:2]
+        step = g / dg if dg != 0 and math.isfinite(g) else math.inf
+        if not abs(step) < 0.5:                                # no root close by in sight: use the bracket
+            break
+        x -= step
+        if abs(step) <= 4e-16 * (1.0 + abs(x)):
+            g, theta_p, theta_q, a = _scalar(x, c, ku, kv, quat.MATH)
+            return x, g, _squared_length(theta_p, theta_q, a)
     width = _TWO_PI / GRID
     lo, hi = phi0 - width, phi0 + width
-    g = _scalar(np.stack([lo, hi], -1), c, ku, kv, quat.NUMPY)[0]
-    with np.errstate(invalid="ignore"):
-        item = np.flatnonzero((g[:, 0] * g[:, 1] <= 0) & np.isfinite(g[:, 0]) & np.isfinite(g[:, 1]))
-    ck = tuple(v[item, 0] for v in c)
-    x = _newton(lambda z: _scalar(z, ck, ku, kv, quat.NUMPY, True)[:2], lo[item], hi[item], g[item, 0], quat.NUMPY,
-                np.any)
-    gx, theta_p, theta_q, a = _scalar(x, ck, ku, kv, quat.NUMPY)
-    return item, x, gx, _squared_length(theta_p, theta_q, a)
+    glo, ghi = _scalar(lo, c, ku, kv, quat.MATH)[0], _scalar(hi, c, ku, kv, quat.MATH)[0]
+    if not (glo * ghi <= 0 and math.isfinite(glo) and math.isfinite(ghi)):
+        return None
+    x = _newton(lambda z: _scalar(z, c, ku, kv, quat.MATH, True)[:2], lo, hi, glo, quat.MATH, bool, ghi)
+    g, theta_p, theta_q, a = _scalar(x, c, ku, kv, quat.MATH)
+    return x, g, _squared_length(theta_p, theta_q, a)
+
+
+def _velocity_of_root(P0, q0, phi, ku, kv, xp):
+    """``(u, v)``: the quaternions (vector parts) of the reduced velocity of the root ``phi`` on the branches ``ku, kv``."""
+    u = _branch_log(quat.right_phase(P0, phi, xp), ku, xp)
+    return u, _branch_log(quat.left_phase(u[0] - phi, q0, xp), kv, xp)
+
+
+def _hinted_geodesic(M, N, hint):
+    """``(length, a, u, v)`` of the geodesic to ``[M; N]`` (2x2 each) from the root near ``hint = (phi, ku, kv)``, or ``None``.
+
+    Python floats (:func:`_hinted_root`); only a root shorter than pi is taken (the unique minimiser).
+    """
+    rows = np.concatenate([M, N]).tolist()                                  # the 4x2 target
+    t1, t2 = tuple(r[0] for r in rows), tuple(r[1] for r in rows)
+    far = _far(t1, t2, quat.MATH)
+    P0, q0, c = _equation(t1, t2, far, quat.MATH)
+    ku, kv = int(hint[1]), int(hint[2])
+    root = _hinted_root(c, ku, kv, float(hint[0]))
+    if root is None or not (abs(root[1]) < 1e-9 and root[2] < np.pi ** 2):
+        return None
+    u, v = _velocity_of_root(P0, q0, root[0], ku, kv, quat.MATH)
+    return math.sqrt(max(root[2], 0.0)), u[0], np.array(u), np.array(v)
 
 
 def _branch_log(p, k, xp):
@@ -424,40 +503,39 @@ def _branch_log(p, k, xp):
     return (ratio * p[1], xp_where(pole, theta, ratio * p[2]), ratio * p[3])
 
 
-class ReducedLogs:
+class _Roots:
+    """The roots of a batch of logarithms: ``M`` (K, 2, 2), ``phi, ku, kv, far`` (K,)."""
+
+    def roots(self, index=slice(None)):
+        """``(M, phi, ku, kv, far)`` of the items ``index``: what :func:`distance_gradient` needs."""
+        return self.M[index], self.phi[index], self.ku[index], self.kv[index], self.far[index]
+
+    def gradient(self):
+        """:func:`distance_gradient` at every item."""
+        return distance_gradient(*self.roots())
+
+
+class ReducedLogs(_Roots):
     r"""The shortest geodesics from :math:`[I; 0]` to :math:`[M; N]` for a batch ``(K, 2, 2)`` (module docstring).
 
     Attributes: ``length`` (K,) (``nan`` where none was found), ``a`` (K,), ``u, v`` (K, 3), ``code``
     (K,): 0 = shorter than pi (minimal), 1 = the shortest geodesic with :math:`|u|, |v| < 2\pi`,
     longer than pi, 2 = none found; ``phi, ku, kv`` (K,), the root and the branches of the
-    logarithms; :attr:`residual` the largest entry of the reduced endpoint error.  ``hint``
-    (``(phi, ku, kv)``, each ``(K,)`` or scalar) are roots of nearby targets, tried first
-    (:func:`_hinted_roots`); only a geodesic shorter than pi is taken from them.
+    logarithms; :attr:`residual` the largest entry of the reduced endpoint error.  For targets near
+    ones whose roots are known, :class:`NearbyLogs` is faster.
     """
 
-    def __init__(self, M, N, grid=GRID, prune=False, hint=None):
+    def __init__(self, M, N, grid=GRID, prune=False):
         self.M, self.N = M, N
         K = len(M)
         T = np.concatenate([M, N], -2)                                        # (K, 4, 2)
         t1, t2 = tuple(T[:, k, 0] for k in range(4)), tuple(T[:, k, 1] for k in range(4))
-        w1 = t2[1] * t1[0] - t2[0] * t1[1] - t2[3] * t1[2] + t2[2] * t1[3]    # i-part of t2 conj(t1), for the branch
-        self.far = w1 < -0.5 * np.sqrt(np.clip(1.0 - (t1[0] * t2[0] + t1[1] * t2[1] + t1[2] * t2[2] + t1[3] * t2[3]) ** 2,
-                                                 0.0, None))
-        P0, q0 = _constants(t1, t2, self.far, quat.NUMPY)
+        self.far = _far(t1, t2, quat.NUMPY)
+        P0, q0, consts = _equation(t1, t2, self.far, quat.NUMPY)
         self.P0, self.q0 = np.stack(P0, -1), np.stack(q0, -1)
-        consts = [x[:, None] for x in (P0[0], P0[1], P0[2] ** 2 + P0[3] ** 2, q0[0], q0[1], q0[2] ** 2 + q0[3] ** 2)]
+        consts = [x[:, None] for x in consts]
         best = np.full(K, np.inf)
         choice = np.zeros((K, 3))                              # phi, ku, kv
-        if hint is not None:
-            # a root near the hinted one that is shorter than pi is the unique minimiser (injectivity radius
-            # pi): certified without the scan; the other items are scanned below
-            phi0, ku0, kv0 = (np.broadcast_to(np.asarray(x), (K,)) for x in hint)
-            for ku, kv in {(int(a), int(b)) for a, b in zip(ku0, kv0)}:
-                sel = np.flatnonzero((ku0 == ku) & (kv0 == kv))
-                item, phi, g, L2 = _hinted_roots([x[sel] for x in consts], ku, kv, phi0[sel].astype(float))
-                ok = (np.abs(g) < 1e-9) & (L2 < np.pi ** 2)
-                item = sel[item[ok]]
-                best[item], choice[item, 0], choice[item, 1], choice[item, 2] = L2[ok], phi[ok], ku, kv
         for branches in ([(0, 0)], [(-1, 0), (0, -1), (-1, -1)]):
             todo = np.flatnonzero(~(best < np.pi ** 2))
             if todo.size == 0:
@@ -483,8 +561,7 @@ class ReducedLogs:
                 sel = found & (choice[:, 1] == ku) & (choice[:, 2] == kv)
                 if sel.any():
                     Ps, qs = tuple(x[sel] for x in P0), tuple(x[sel] for x in q0)
-                    u = _branch_log(quat.right_phase(Ps, choice[sel, 0], quat.NUMPY), ku, quat.NUMPY)
-                    v = _branch_log(quat.left_phase(u[0] - choice[sel, 0], qs, quat.NUMPY), kv, quat.NUMPY)
+                    u, v = _velocity_of_root(Ps, qs, choice[sel, 0], ku, kv, quat.NUMPY)
                     self.a[sel], self.u[sel], self.v[sel] = u[0], np.stack(u, -1), np.stack(v, -1)
         length = np.sqrt(np.clip(best, 0, None))
         self.code = np.where(~found | (length >= 2 * np.pi), 2, np.where(length < np.pi, 0, 1))
@@ -498,13 +575,36 @@ class ReducedLogs:
         end = np.stack([np.stack(first, -1), np.stack(second, -1)], -1)
         return np.abs(end - np.concatenate([self.M, self.N], -2)).max(axis=(1, 2))
 
-    def roots(self, index=slice(None)):
-        """``(M, phi, ku, kv, far)`` of the items ``index``: what :func:`distance_gradient` needs."""
-        return self.M[index], self.phi[index], self.ku[index], self.kv[index], self.far[index]
 
-    def gradient(self):
-        """:func:`distance_gradient` at every item."""
-        return distance_gradient(*self.roots())
+
+class NearbyLogs(_Roots):
+    r"""The lengths of the shortest geodesics to targets :math:`M = Y_1^TY_2` (``(K, 2, 2)``) near targets with known roots.
+
+    ``hint = (phi, ku, kv)`` (each ``(K,)``) are the roots of nearby targets (a sign flip of one edge:
+    ``M`` moves by that edge's share).  Each target is solved in Python floats (``N`` from ``M``, the
+    constants of the scalar equation, :func:`_hinted_root`): a root near the hint that is shorter than pi
+    is the unique minimiser (injectivity radius pi).  Targets without one go through :func:`frame_logs`
+    (the scan).  Attributes: ``length`` (K,) (``nan`` where no geodesic was found) and those of :meth:`roots`.
+    """
+
+    def __init__(self, M, hint):
+        K = len(M)
+        self.M = M
+        self.length, self.phi, self.far = np.full(K, np.nan), np.zeros(K), np.zeros(K, bool)
+        phi0, self.ku, self.kv = np.asarray(hint[0], dtype=float), np.array(hint[1], dtype=int), np.array(hint[2], dtype=int)
+        # one target at a time on Python floats: for the dozen targets of a descent step this is faster
+        # than the same computation on arrays (measured), whose cost is the count of numpy calls
+        for k, (m, p, ku, kv) in enumerate(zip(M.reshape(K, 4).tolist(), phi0.tolist(), self.ku.tolist(),
+                                               self.kv.tolist())):
+            self.far[k], c = _target_equation(m, quat.MATH)
+            root = _hinted_root(c, ku, kv, p)
+            if root is not None and abs(root[1]) < 1e-9 and root[2] < np.pi ** 2:   # the unique minimiser
+                self.length[k], self.phi[k] = math.sqrt(max(root[2], 0.0)), root[0]
+        rest = np.flatnonzero(np.isnan(self.length))
+        if rest.size:
+            logs = frame_logs(M[rest])
+            self.length[rest], self.phi[rest], self.ku[rest], self.kv[rest], self.far[rest] = (
+                logs.length, logs.phi, logs.ku, logs.kv, logs.far)
 
 
 def distance_gradient(M, phi, ku, kv, far, h=1e-7):
@@ -521,11 +621,8 @@ def distance_gradient(M, phi, ku, kv, far, h=1e-7):
     for j in range(4):
         steps[2 + 2 * j].flat[j], steps[3 + 2 * j].flat[j] = h, -h
     dphi = np.array([h, -h] + [0.0] * 8)
-    Mh = (M[:, None] + steps[None]).reshape(-1, 2, 2)                       # (K * 10, 2, 2)
-    T = np.concatenate([Mh, _sqrt_psd(np.eye(2) - np.swapaxes(Mh, -1, -2) @ Mh)], -2)
-    P0, q0 = _constants(tuple(T[:, k, 0] for k in range(4)), tuple(T[:, k, 1] for k in range(4)), np.repeat(far, 10),
-                        quat.NUMPY)
-    c = (P0[0], P0[1], P0[2] ** 2 + P0[3] ** 2, q0[0], q0[1], q0[2] ** 2 + q0[3] ** 2)
+    Mh = (M[:, None] + steps[None]).reshape(-1, 4)                          # (K * 10, 4)
+    c = _target_equation(tuple(Mh.T), quat.NUMPY, np.repeat(far, 10))[1]   # the branch of the root, not of each step
     g, theta_p, theta_q, a = _scalar((phi[:, None] + dphi).ravel(), c, np.repeat(ku, 10), np.repeat(kv, 10), quat.NUMPY)
     g = g.reshape(K, 10)
     L = np.sqrt(np.clip(_squared_length(theta_p, theta_q, a), 0, None)).reshape(K, 10)
@@ -535,13 +632,13 @@ def distance_gradient(M, phi, ku, kv, far, h=1e-7):
     return (dL_M - ratio[:, None] * dg_M).reshape(K, 2, 2)
 
 
-def frame_logs(M, *, grid: int = GRID, hint=None) -> ReducedLogs:
+def frame_logs(M, *, grid: int = GRID) -> ReducedLogs:
     """:class:`ReducedLogs` of frames with :math:`M = Y_1^TY_2` (``(K, 2, 2)``), ``N`` from ``M``, ranking accuracy (pruned scan).
 
-    ``hint``: ``(phi, ku, kv)`` of nearby targets' roots (``(K,)`` each), tried first (:class:`ReducedLogs`).
+    For targets near ones whose roots are known, :class:`NearbyLogs` is faster.
     """
     M = np.asarray(M, dtype=float)
-    return ReducedLogs(M, _sqrt_psd(np.eye(2) - np.swapaxes(M, -1, -2) @ M), grid, prune=True, hint=hint)
+    return ReducedLogs(M, _completed(M), grid, prune=True)
 
 
 def frame_distance(M, *, grid: int = GRID):
@@ -631,14 +728,19 @@ def stiefel_log(Y1, Y2, *, grid: int = GRID, tol: float = 1e-10, hint=None) -> S
         raise ValueError(f"stiefel_log needs n >= 4 rows (frames of R^n), got n = {len(Y1)}")
     M = Y1.T @ Y2
     Q, N = polar_complement(Y1, Y2 - Y1 @ M)
-    logs = ReducedLogs(M[None], N[None], grid, hint=hint)
-    length, code = logs.length, logs.code
-    geo = StiefelGeodesic(Y1, Q, float(logs.a[0]), logs.u[0], logs.v[0])
-    residual = float(np.abs(geo([1.0])[0] - Y2).max()) if np.isfinite(length[0]) else np.inf
-    if code[0] == 2 or not residual <= tol:
+    found = None if hint is None else _hinted_geodesic(M, N, hint)
+    if found is None:
+        logs = ReducedLogs(M[None], N[None], grid)
+        length, code = float(logs.length[0]), int(logs.code[0])
+        geo = StiefelGeodesic(Y1, Q, float(logs.a[0]), logs.u[0], logs.v[0])
+    else:
+        length, code = found[0], 0
+        geo = StiefelGeodesic(Y1, Q, *found[1:])
+    residual = float(np.abs(geo.end() - Y2).max()) if np.isfinite(length) else np.inf
+    if code == 2 or not residual <= tol:
         return StiefelLog(geo, np.nan, "not_converged", residual,
                           f"no geodesic found whose end is within {tol:g} of Y2 (endpoint error {residual:.1e})")
-    status = "minimal" if code[0] == 0 else "shortest"
+    status = "minimal" if code == 0 else "shortest"
     what = ("shorter than the injectivity radius pi: the unique shortest geodesic" if status == "minimal" else
             "longer than pi: the shortest of the geodesics with |u|, |v| < 2 pi (a complete scan of the roots found)")
-    return StiefelLog(geo, float(length[0]), status, residual, f"length {length[0]:.12g}, {what}")
+    return StiefelLog(geo, length, status, residual, f"length {length:.12g}, {what}")
