@@ -607,29 +607,43 @@ class NearbyLogs(_Roots):
                 logs.length, logs.phi, logs.ku, logs.kv, logs.far)
 
 
-def distance_gradient(M, phi, ku, kv, far, h=1e-7):
+def distance_gradient(M, phi, ku, kv, far):
     r"""The derivatives :math:`\partial d/\partial M` (``(K, 2, 2)``) of the distances, with :math:`N = (I - M^TM)^{1/2}`.
 
-    ``phi, ku, kv, far`` describe the shortest root of each item (:meth:`ReducedLogs.roots`).  By implicit
-    differentiation of the root: :math:`d = L(\varphi^*, M)` with :math:`g(\varphi^*, M) = 0`, so
-    :math:`\partial d/\partial M = \partial_M L - \partial_\varphi L\,\partial_M g/\partial_\varphi g`, each partial by
-    central differences of the closed-form ``g, L`` at the fixed root (no root is solved again), all ten
-    evaluations per item in one array computation.
+    ``phi, ku, kv, far`` describe the shortest root of each item (:meth:`ReducedLogs.roots`).  The first
+    variation of the length: at the end :math:`W = [M; N]` of the shortest geodesic (length ``d``, velocity
+    :math:`\dot W = [\dot W_M; \dot W_N]`), :math:`\delta d = \langle\dot W, \delta W\rangle/d` for every tangent
+    :math:`\delta W = [\delta M; \delta N]`, and :math:`N\,\delta N + \delta N\,N = -(\delta M^TM + M^T\delta M)`;
+    so :math:`\partial d/\partial M = (\dot W_M - 2MC)/d` with :math:`NC + CN = \operatorname{sym}\dot W_N`.
+    In quaternions the columns :math:`X_1 = e^ue^{-ia}e^v`, :math:`X_2 = e^u\,i\,e^{-ia}e^v` of the geodesic at
+    ``t = 1`` move with :math:`\dot X_1 = uX_1 + X_1v - aX_2` and :math:`\dot X_2 = uX_2 + X_2v + aX_1`.  Where ``N``
+    is singular (the frames share a direction: ``d`` is not differentiable there) the ``N``-part is left out.
     """
     K = len(M)
-    steps = np.zeros((10, 2, 2))
-    for j in range(4):
-        steps[2 + 2 * j].flat[j], steps[3 + 2 * j].flat[j] = h, -h
-    dphi = np.array([h, -h] + [0.0] * 8)
-    Mh = (M[:, None] + steps[None]).reshape(-1, 4)                          # (K * 10, 4)
-    c = _target_equation(tuple(Mh.T), quat.NUMPY, np.repeat(far, 10))[1]   # the branch of the root, not of each step
-    g, theta_p, theta_q, a = _scalar((phi[:, None] + dphi).ravel(), c, np.repeat(ku, 10), np.repeat(kv, 10), quat.NUMPY)
-    g = g.reshape(K, 10)
-    L = np.sqrt(np.clip(_squared_length(theta_p, theta_q, a), 0, None)).reshape(K, 10)
-    dg_phi, dL_phi = (g[:, 0] - g[:, 1]) / (2 * h), (L[:, 0] - L[:, 1]) / (2 * h)
-    dg_M, dL_M = (g[:, 2::2] - g[:, 3::2]) / (2 * h), (L[:, 2::2] - L[:, 3::2]) / (2 * h)
-    ratio = dL_phi / np.where(dg_phi != 0, dg_phi, 1.0)
-    return (dL_M - ratio[:, None] * dg_M).reshape(K, 2, 2)
+    m = tuple(M.reshape(K, 4).T)                                            # (m00, m01, m10, m11)
+    n00, n01, n11 = _completion(m, quat.NUMPY)
+    P0, q0, _ = _equation((m[0], m[2], n00, n01), (m[1], m[3], n01, n11), far, quat.NUMPY)
+    u, v = _velocity_of_root(P0, q0, phi, ku, kv, quat.NUMPY)
+    a = u[0]
+    X1, X2 = _reduced_columns(u, v, a, quat.NUMPY)
+    U, V = (0.0 * a,) + tuple(u), (0.0 * a,) + tuple(v)                    # pure quaternions
+    D1 = [x + y - a * z for x, y, z in zip(quat.mul(U, X1), quat.mul(X1, V), X2)]
+    D2 = [x + y + a * z for x, y, z in zip(quat.mul(U, X2), quat.mul(X2, V), X1)]
+    # the Sylvester equation N C + C N = S for symmetric 2x2 (Cramer's rule; its determinant is 4 tr N det N)
+    s00, s01, s11 = D1[2], 0.5 * (D2[2] + D1[3]), D2[3]
+    tr, det = n00 + n11, n00 * n11 - n01 * n01
+    scale = np.where(tr * det > 1e-12, 1.0 / np.where(tr * det > 1e-12, 4.0 * tr * det, 1.0), 0.0)
+    c00 = (2 * s00 * (tr * n11 - n01 * n01) - 4 * n01 * n11 * s01 + 2 * n01 * n01 * s11) * scale
+    c11 = (2 * s11 * (tr * n00 - n01 * n01) - 4 * n01 * n00 * s01 + 2 * n01 * n01 * s00) * scale
+    c01 = (4 * n00 * n11 * s01 - 2 * n00 * n01 * s11 - 2 * n01 * n11 * s00) * scale
+    length = np.sqrt(np.clip(2 * (u[0] ** 2 + u[1] ** 2 + u[2] ** 2 + v[0] ** 2 + v[1] ** 2 + v[2] ** 2) - 2 * a * a, 0, None))
+    inv = 1.0 / np.where(length > 0, length, 1.0)
+    G = np.empty((K, 2, 2))
+    G[:, 0, 0] = (D1[0] - 2 * (m[0] * c00 + m[1] * c01)) * inv
+    G[:, 0, 1] = (D2[0] - 2 * (m[0] * c01 + m[1] * c11)) * inv
+    G[:, 1, 0] = (D1[1] - 2 * (m[2] * c00 + m[3] * c01)) * inv
+    G[:, 1, 1] = (D2[1] - 2 * (m[2] * c01 + m[3] * c11)) * inv
+    return G
 
 
 def frame_logs(M, *, grid: int = GRID) -> ReducedLogs:
