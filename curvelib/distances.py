@@ -171,7 +171,7 @@ def _options(c1, c2, closed, scale_invariant, modulo_rotations, modulo_scaling, 
     if method not in ("auto", "shooting", "exact"):
         raise ValueError(f"method must be 'auto', 'shooting' or 'exact', got {method!r}")
     n, d = c1.shape
-    exact_possible = d == 2 and (not closed or modulo_rotations or n >= 4)
+    exact_possible = planar.has_exact_form(d, n, closed, modulo_rotations)
     if method == "exact" and not exact_possible:
         raise ValueError("method='exact' needs planar polygons (d = 2), and closed ones need n >= 4 vertices unless "
                          "modulo_rotations=True; use method='shooting'")

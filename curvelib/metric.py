@@ -21,7 +21,16 @@ from __future__ import annotations
 import numpy as np
 
 from . import _kernels as kern
-from ._validation import as_polygon, as_vertex_field, check_closed, check_edge_lengths, check_polygon_edges, check_sum_zero
+from ._validation import (
+    as_polygon,
+    as_vertex_field,
+    check_closed,
+    check_edge_lengths,
+    check_polygon_edges,
+    check_sum_zero,
+    edges_are_clean,
+    is_plain_planar,
+)
 
 __all__ = ["metric", "momentum", "cometric", "extended_cometric", "velocity"]
 
@@ -85,10 +94,9 @@ def _planar_metric(c, h, k, closed):
     non-finite.  Anything else (other types, shapes, a short edge, a non-finite value) returns
     ``None``, and :func:`metric` validates in full, raising the error that names the problem.
     """
-    if not (type(c) is np.ndarray and type(h) is np.ndarray and type(k) is np.ndarray and c.dtype == _FLOAT
-            and h.dtype == _FLOAT and k.dtype == _FLOAT and c.ndim == 2 and c.shape[1] == 2 and c.shape[0] >= 3
-            and h.shape == c.shape and k.shape == c.shape and (closed is True or closed is False)
-            and c.flags.c_contiguous and h.flags.c_contiguous and k.flags.c_contiguous):
+    if not ((closed is True or closed is False) and is_plain_planar(c, True) and type(h) is np.ndarray
+            and type(k) is np.ndarray and h.dtype == _FLOAT and k.dtype == _FLOAT and h.shape == c.shape
+            and k.shape == c.shape and h.flags.c_contiguous and k.flags.c_contiguous):
         return None
     with np.errstate(all="ignore"):                  # non-finite input is reported by the full validation
         zc, zh, zk = c.view(complex)[:, 0], h.view(complex)[:, 0], k.view(complex)[:, 0]
@@ -105,7 +113,7 @@ def _planar_metric(c, h, k, closed):
                 return None
             total += last
             shortest = min(shortest, last)
-        if not shortest > 1e-14 * total:             # a collapsed or non-finite polygon (also total = 0)
+        if not edges_are_clean(shortest, total):     # a collapsed or non-finite polygon (also total = 0)
             return None
         value = float(value / total)
     return value if value - value == 0.0 else None

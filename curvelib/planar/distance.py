@@ -43,12 +43,13 @@ from .._validation import as_polygon_pair, check_bool
 from ..rotations import rotation_matrix
 from .geodesic import exact_planar_geodesic
 from .grassmann import grassmann_log, lift_angles, oriented_angles
-from .lift import checked_edges, complex_edges, unit_lift, velocity_from_frame, velocity_from_lift
+from .lift import checked_edges, complex_edges, frame_of_unit_lift, unit_lift, unit_lift_of_frame, velocity_from_frame, velocity_from_lift
 from .signs import Sweep, all_patterns, edge_products, rotation_phases
 from .sphere import sphere_log
 from .stiefel import NearbyLogs, distance_gradient, frame_logs, stiefel_exp, stiefel_log
 
-__all__ = ["planar_distance", "PlanarDistance", "EXHAUSTIVE_UP_TO", "distances_to", "grassmann_alignment", "align_lifts"]
+__all__ = ["planar_distance", "PlanarDistance", "EXHAUSTIVE_UP_TO", "distances_to", "grassmann_alignment", "align_lifts",
+           "has_exact_form"]
 
 #: ``sign_search="auto"`` searches every sign pattern up to this many edges (closed curves).
 EXHAUSTIVE_UP_TO = 12
@@ -201,10 +202,19 @@ def check_options(closed, scale_invariant, modulo_rotations, modulo_scaling, mod
         sign_search = "exhaustive" if n <= EXHAUSTIVE_UP_TO else "sweep"
     if closed and sign_search == "exhaustive" and n > 20:
         raise ValueError(f"sign_search='exhaustive' needs n <= 20 edges (2^n patterns), got n = {n}")
-    if closed and not modulo_rotations and n < 4:
+    if not has_exact_form(2, n, closed, modulo_rotations):
         raise ValueError("closed triangles without the rotation quotient have no exact planar form here "
                          "(their frames span R^3, whose Stiefel manifold is not the one of R^4): use method='shooting'")
     return scale_invariant, modulo_rotations, modulo_scaling, modulo_starting_point, sign_search
+
+
+def has_exact_form(d, n, closed, modulo_rotations) -> bool:
+    r"""Whether polygons of ``n`` vertices in :math:`\mathbb R^d` have the exact distance of this module.
+
+    Planar ones do, except closed triangles without the rotation quotient (their frames span
+    :math:`\mathbb R^3`, whose Stiefel manifold is not totally geodesic in that of :math:`\mathbb R^4` for distances).
+    """
+    return d == 2 and (not closed or modulo_rotations or n >= 4)
 
 
 def solve(c1, c2, closed, scale_invariant, modulo_rotations, modulo_scaling, modulo_starting_point, sign_search,
@@ -232,7 +242,8 @@ def quick_distance(c1, c2, closed, scale_invariant, modulo_rotations, modulo_sca
     if closed is not True and closed is not False:
         return None
     first, second = checked_edges(c1, closed), checked_edges(c2, closed)
-    if first is None or second is None or c1.shape != c2.shape or (closed and not modulo_rotations and len(c1) < 4):
+    if (first is None or second is None or c1.shape != c2.shape
+            or not has_exact_form(2, len(c1), closed, modulo_rotations is True)):
         return None                                  # (closed triangles: method="auto" shoots)
     options = check_options(closed, scale_invariant, modulo_rotations, modulo_scaling, modulo_starting_point,
                             sign_search, len(c1))
@@ -305,7 +316,7 @@ class _Candidates:
         return self.patterns[k] if self.sweep is None else self.sweep.pattern(index, k)
 
 
-def align_lifts(u, vs, *, modulo_starting_point: bool = False, search: str = "sweep"):
+def align_lifts(u, vs, *, modulo_starting_point: bool = False, search: str = "sweep", chunk: int = 16):
     r"""The best shift and signs of many unit lifts ``vs`` (``(m, n)``) against one, ``u`` (``(n,)``), modulo rotations.
 
     The lifts are complex (:func:`curvelib.planar.grassmann.lift_angles`: the frame is
@@ -316,8 +327,14 @@ def align_lifts(u, vs, *, modulo_starting_point: bool = False, search: str = "sw
     :math:`-Y = YR(\pi)` is the same oriented plane) of every shape and shift are one array computation.
     Returns ``(shifts (m,), signs (m, n), aligned (m, n), theta (m, 2), Z (m,))``: ``aligned[j]`` is
     ``signs[j] * vs[j]`` relabelled by ``shifts[j]``, ``theta`` its principal angles and ``Z`` its rotation part.
+    The shapes are taken ``chunk`` at a time (with the starting-point quotient the candidates of one shape
+    take :math:`32n^2` bytes).
     """
     m, n = vs.shape
+    if m > chunk:
+        parts = [align_lifts(u, vs[lo:lo + chunk], modulo_starting_point=modulo_starting_point, search=search,
+                             chunk=chunk) for lo in range(0, m, chunk)]
+        return tuple(np.concatenate(arrays) for arrays in zip(*parts))
     rolled = vs[:, _cyclic(n)] if modulo_starting_point else vs[:, None, :]          # (m, S, n)
     values = np.empty(rolled.shape + (2,), complex)
     np.multiply(np.conj(u), rolled, out=values[..., 0])                             # rotation parts
@@ -357,25 +374,15 @@ def _cyclic(n):
     return (np.arange(n)[None, :] + np.arange(n)[:, None]) % n
 
 
-def _unit_lift(Y):
-    """Frames ``(..., n, 2)`` as complex unit lifts ``(..., n)``."""
-    return Y[..., 0] + 1j * Y[..., 1]
-
-
-def _frame(u):
-    """Complex unit lifts ``(..., n)`` as frames ``(..., n, 2)``."""
-    return np.stack([u.real, u.imag], -1)
-
-
-def grassmann_alignment(Y1, Ys, *, modulo_starting_point: bool = False, search: str = "sweep"):
+def grassmann_alignment(Y1, Ys, *, modulo_starting_point: bool = False, search: str = "sweep", chunk: int = 16):
     r"""The best shift and signs of many frames ``Ys`` (``(m, n, 2)``) against one frame ``Y1`` (``(n, 2)``), modulo rotations.
 
     :func:`align_lifts` on the frames as complex lifts.  Returns ``(shifts (m,), signs (m, n), aligned frames
     (m, n, 2))``: ``aligned[j] = signs[j] * Ys[j]`` relabelled by ``shifts[j]``.
     """
-    shifts, signs, aligned, _, _ = align_lifts(_unit_lift(Y1), _unit_lift(Ys), modulo_starting_point=modulo_starting_point,
-                                               search=search)
-    return shifts, signs, _frame(aligned)
+    shifts, signs, aligned, _, _ = align_lifts(unit_lift_of_frame(Y1), unit_lift_of_frame(Ys),
+                                               modulo_starting_point=modulo_starting_point, search=search, chunk=chunk)
+    return shifts, signs, frame_of_unit_lift(aligned)
 
 
 def distances_to(c1, shapes, *, modulo_scaling: bool = False, modulo_starting_point: bool = False,
@@ -387,13 +394,10 @@ def distances_to(c1, shapes, *, modulo_scaling: bool = False, modulo_starting_po
     """
     shapes = np.asarray(shapes, dtype=float)
     u, L1 = unit_lift(complex_edges(c1))
-    out = np.empty(len(shapes))
-    for lo in range(0, len(shapes), chunk):
-        vs, L2 = unit_lift(complex_edges(shapes[lo:lo + chunk]))
-        theta = align_lifts(u, vs, modulo_starting_point=modulo_starting_point, search=sign_search)[3]
-        radial = 0.0 if modulo_scaling else np.log(L2 / L1) ** 2              # log^2(r2/r1) = log^2(L2/L1) / 4
-        out[lo:lo + chunk] = np.sqrt(radial + 2 * np.sum(theta**2, axis=-1))
-    return out
+    vs, L2 = unit_lift(complex_edges(shapes))
+    theta = align_lifts(u, vs, modulo_starting_point=modulo_starting_point, search=sign_search, chunk=chunk)[3]
+    radial = 0.0 if modulo_scaling else np.log(L2 / L1) ** 2                  # log^2(r2/r1) = log^2(L2/L1) / 4
+    return np.sqrt(radial + 2 * np.sum(theta**2, axis=-1))
 
 
 def _stiefel_search(cands, m, search):
@@ -496,7 +500,7 @@ def _closed(c1, c2, scale_invariant, modulo_rotations, modulo_scaling, modulo_st
         rotation = rotation_matrix(-2.0 * float(np.angle(Z[0])))
         status, message = "converged", "closed form on the oriented Grassmannian"
     else:
-        Y1, Y2 = _frame(u1), _frame(u2)
+        Y1, Y2 = frame_of_unit_lift(u1), frame_of_unit_lift(u2)
         rolled = Y2[_cyclic(n)] if modulo_starting_point else Y2[None]            # (shift k, row i) = Y2[i + k]
         m = edge_products(Y1[None], rolled)                                      # (S, n, 4)
         cands = _Candidates(m, search)
@@ -528,8 +532,8 @@ def _closed(c1, c2, scale_invariant, modulo_rotations, modulo_scaling, modulo_st
         dist = np.nan
 
     def velocity():
-        Y1 = _frame(u1)
-        geo = frames if frames is not None else stiefel_exp(Y1, grassmann_log(Y1, _frame(u2s))[0])
+        Y1 = frame_of_unit_lift(u1)
+        geo = frames if frames is not None else stiefel_exp(Y1, grassmann_log(Y1, frame_of_unit_lift(u2s))[0])
         return velocity_from_frame(Y1, r1, radial, tangential * geo.velocity), geo
 
     result = PlanarDistance(dist, status, message, ("" if scale_invariant else "cone over ")

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _kernels as kern
-from .._validation import as_polygon, as_vertex_field, check_closed
+from .._validation import as_polygon, as_vertex_field, check_closed, edges_are_clean, is_plain_planar
 
 __all__ = ["lift", "unit_lift", "lift_velocity", "velocity_from_lift", "basic_mapping", "closed_frame", "frame_velocity",
            "velocity_from_frame"]
@@ -59,28 +59,27 @@ def unit_lift(e, L=None):
 def checked_edges(c, closed=True):
     """``(e, L)``: the complex edges and the length of a clean planar polygon, or ``None`` if it is not clean.
 
-    Clean: a C-ordered float64 array ``(n, 2)`` (``n >= 3`` closed, ``>= 2`` open) whose shortest edge
-    exceeds ``1e-14`` times its length (which proves every vertex finite: each enters an edge).  This
-    is stricter than :func:`curvelib._validation.as_polygon`, so anything it accepts passes the full
-    validation too; for anything else the caller runs the full validation, which names the problem.
+    Clean: :func:`curvelib._validation.is_plain_planar` and :func:`curvelib._validation.edges_are_clean`
+    (stricter than :func:`curvelib._validation.as_polygon`, so anything accepted here passes the full
+    validation too); for anything else the caller runs the full validation, which names the problem.
     """
-    if not (type(c) is np.ndarray and c.dtype == _FLOAT and c.ndim == 2 and c.shape[1] == 2
-            and c.shape[0] >= (3 if closed else 2) and c.flags.c_contiguous):
+    if not is_plain_planar(c, closed):
         return None
     with np.errstate(all="ignore"):
-        z = c.view(complex)[:, 0]
-        if closed:
-            e = np.empty_like(z)
-            np.subtract(z[1:], z[:-1], out=e[:-1])
-            e[-1] = z.item(0) - z.item(-1)
-        else:
-            e = z[1:] - z[:-1]
+        e = complex_edges(c, closed)
         ell = np.abs(e)
         total, shortest = float(np.add.reduce(ell)), float(np.minimum.reduce(ell))
-    return (e, total) if shortest > 1e-14 * total and total < np.inf else None
+    return (e, total) if edges_are_clean(shortest, total) else None
 
 
-_FLOAT = np.dtype(np.float64)
+def unit_lift_of_frame(Y):
+    """Frames ``(..., n, 2)`` as complex unit lifts ``(..., n)`` (:func:`unit_lift`: the frame is ``(Re u, Im u)``)."""
+    return Y[..., 0] + 1j * Y[..., 1]
+
+
+def frame_of_unit_lift(u):
+    """Complex unit lifts ``(..., n)`` as frames ``(..., n, 2)``: the inverse of :func:`unit_lift_of_frame`."""
+    return np.stack([u.real, u.imag], -1)
 
 
 def raw_lift(c, closed=True):
