@@ -17,14 +17,23 @@ import curvelib as cl
 from curvelib.geodesic import AccelerationKernel
 
 
-def median_time(fn, repeat=7, number=1):
+def repeat_times(fn, repeat=7, number=1):
+    """The time of one call of ``fn``, from ``repeat`` runs of ``number`` calls each: ``(median, minimum)``.
+
+    On a shared virtual machine interference only adds time, so the minimum is the steadier figure;
+    the median says what a call typically costs while the machine is as busy as it is.
+    """
     times = []
     for _ in range(repeat):
         t0 = time.perf_counter()
         for _ in range(number):
             fn()
         times.append((time.perf_counter() - t0) / number)
-    return float(np.median(times))
+    return float(np.median(times)), float(np.min(times))
+
+
+def median_time(fn, repeat=7, number=1):
+    return repeat_times(fn, repeat, number)[0]
 
 
 def baseline_acceleration(c, u):
@@ -199,22 +208,31 @@ def _busy_other_core(seconds):
 
 def bench_planar_distances(sizes=(64, 256), shooting=True):
     print("\n## exact planar distances (curvelib.planar), each also as a multiple of one metric evaluation")
-    print(f"{'n':>5} {'metric us':>10} {'closed ms':>10} {'x metric':>9} {'mod rot ms':>11} {'x metric':>9} "
-          f"{'open ms':>8} {'x metric':>9} {'all quotients ms':>17}")
+    print("median and minimum of 9 repeats; noisy polygons (an ellipse-like pair with noise 0.004) and, below, random")
+    print("polygons (standard normal vertices)")
+    print(f"{'n':>5} {'shapes':>7} {'metric us':>13} {'closed ms':>13} {'x metric':>9} {'mod rot ms':>13} {'x metric':>9} "
+          f"{'open ms':>13} {'x metric':>9} {'all quotients ms':>17}")
     rows = {}
     for n in sizes:
-        c1, c2 = planar_pair(n)
-        h = np.random.default_rng(1).normal(size=c1.shape)
-        o1, o2 = np.vstack([c1, c1[:1]]), np.vstack([c2, c2[:1]])
-        t_metric = median_time(lambda: cl.metric(c1, h, h), repeat=7, number=200)
-        t_closed = median_time(lambda: cl.distance(c1, c2), repeat=7, number=3)
-        t_rot = median_time(lambda: cl.distance(c1, c2, modulo_rotations=True), repeat=7, number=10)
-        t_open = median_time(lambda: cl.distance(o1, o2, closed=False), repeat=7, number=20)
-        t_all = median_time(lambda: cl.distance(c1, c2, modulo_rotations=True, modulo_scaling=True,
-                                                modulo_starting_point=True), repeat=7, number=3)
-        rows[n] = (t_metric, t_closed, t_rot, t_open, t_all)
-        print(f"{n:>5} {1e6 * t_metric:>10.1f} {1e3 * t_closed:>10.2f} {t_closed / t_metric:>9.0f} {1e3 * t_rot:>11.3f} "
-              f"{t_rot / t_metric:>9.0f} {1e3 * t_open:>8.3f} {t_open / t_metric:>9.0f} {1e3 * t_all:>17.2f}")
+        noisy = planar_pair(n)
+        for kind, (c1, c2) in (("noisy", noisy), ("random", np.random.default_rng(1).normal(size=(2, n, 2)))):
+            h = np.random.default_rng(1).normal(size=c1.shape)
+            o1, o2 = np.vstack([c1, c1[:1]]), np.vstack([c2, c2[:1]])
+            t_metric = repeat_times(lambda: cl.metric(c1, h, h), repeat=9, number=200)
+            t_closed = repeat_times(lambda: cl.distance(c1, c2), repeat=9, number=3)
+            t_rot = repeat_times(lambda: cl.distance(c1, c2, modulo_rotations=True), repeat=9, number=10)
+            t_open = repeat_times(lambda: cl.distance(o1, o2, closed=False), repeat=9, number=20)
+            t_all = repeat_times(lambda: cl.distance(c1, c2, modulo_rotations=True, modulo_scaling=True,
+                                                     modulo_starting_point=True), repeat=9, number=3)
+            if kind == "noisy":
+                rows[n] = tuple(t[0] for t in (t_metric, t_closed, t_rot, t_open, t_all))
+
+            def pair(t, scale, digits):
+                return f"{scale * t[0]:.{digits}f}/{scale * t[1]:.{digits}f}"
+
+            print(f"{n:>5} {kind:>7} {pair(t_metric, 1e6, 1):>13} {pair(t_closed, 1e3, 2):>13} "
+                  f"{t_closed[0] / t_metric[0]:>9.0f} {pair(t_rot, 1e3, 3):>13} {t_rot[0] / t_metric[0]:>9.0f} "
+                  f"{pair(t_open, 1e3, 3):>13} {t_open[0] / t_metric[0]:>9.0f} {pair(t_all, 1e3, 2):>17}")
     busy = _busy_other_core(60)
     try:
         time.sleep(1.0)

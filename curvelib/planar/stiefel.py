@@ -29,7 +29,7 @@ decomposition :math:`Y_2 - Y_1M = QN` the problem is the one from :math:`[I; 0]`
 :math:`\log(e^{i(a-\varphi)}\bar P_0t_1)` equals ``a``", is a scalar equation :math:`g(\varphi) = 0`
 on the circle.  Its roots are *all* geodesics from :math:`Y_1` to :math:`Y_2` (one per root and
 choice of the branches of the two logarithms).  :func:`stiefel_log` finds every sign change of
-``g`` on a grid of ``grid`` angles, refines each by the Illinois method, and returns the shortest
+``g`` on a grid of ``grid`` angles, refines each by safeguarded Newton steps, and returns the shortest
 geodesic.  Since :math:`|\Delta|^2 \ge |u|^2 + |v|^2`, a geodesic shorter than :math:`\pi` uses the
 principal logarithms, and the injectivity radius of :math:`V_2(\mathbb R^n)` with the Euclidean
 metric is :math:`\pi` (Zimmermann and Stoye 2024): a geodesic found shorter than :math:`\pi` *is*
@@ -39,6 +39,13 @@ the unique shortest one (status ``"minimal"``).  Otherwise the branches with
 double root, where ``g`` touches zero without changing sign, is non-generic); the tests compare
 the scan with Newton's method on the exponential and with the iteration of Mataigne, Zimmermann and
 Miolane (2025) (:mod:`curvelib.verification.stiefel`).
+
+**Nearby targets.**  The sign search of :mod:`curvelib.planar.distance` asks for targets that differ
+from one already solved by one edge's share of ``M``.  Newton's method from the known root finds a
+root of the moved target in a few steps; if that geodesic is shorter than :math:`\pi` it is the unique
+shortest one (the injectivity radius), with no scan (:class:`NearbyLogs`, ``stiefel_log(hint=...)``).
+The derivative of the distance in ``M`` (:func:`distance_gradient`), which ranks the flips, is the first
+variation of the length: the end velocity of the geodesic.
 
 Triangles (``n = 3``) are excluded: :math:`V_2(\mathbb R^3)` is not totally geodesic in
 :math:`V_2(\mathbb R^4)` for distances (a shorter path may leave :math:`\mathbb R^3`).
@@ -454,7 +461,7 @@ def _hinted_root(c, ku, kv, phi0):
         if not abs(step) < 0.5:                                # no root close by in sight: use the bracket
             break
         x -= step
-        if abs(step) <= 4e-16 * (1.0 + abs(x)):
+        if abs(step) <= 1e-7:                              # quadratic convergence: now within ~1e-14
             g, theta_p, theta_q, a = _scalar(x, c, ku, kv, quat.MATH)
             return x, g, _squared_length(theta_p, theta_q, a)
     width = _TWO_PI / GRID
@@ -521,11 +528,12 @@ class ReducedLogs(_Roots):
     Attributes: ``length`` (K,) (``nan`` where none was found), ``a`` (K,), ``u, v`` (K, 3), ``code``
     (K,): 0 = shorter than pi (minimal), 1 = the shortest geodesic with :math:`|u|, |v| < 2\pi`,
     longer than pi, 2 = none found; ``phi, ku, kv`` (K,), the root and the branches of the
-    logarithms; :attr:`residual` the largest entry of the reduced endpoint error.  For targets near
-    ones whose roots are known, :class:`NearbyLogs` is faster.
+    logarithms; :attr:`residual` the largest entry of the reduced endpoint error.  ``velocities=False``
+    leaves ``a, u, v`` (and so :attr:`residual`) out, for callers that need the lengths and roots only.
+    For targets near ones whose roots are known, :class:`NearbyLogs` is faster.
     """
 
-    def __init__(self, M, N, grid=GRID, prune=False):
+    def __init__(self, M, N, grid=GRID, prune=False, velocities=True):
         self.M, self.N = M, N
         K = len(M)
         T = np.concatenate([M, N], -2)                                        # (K, 4, 2)
@@ -555,8 +563,8 @@ class ReducedLogs(_Roots):
                 choice[item[better], 0] = phi[better]
                 choice[item[better], 1], choice[item[better], 2] = ku, kv
         found = np.isfinite(best)
-        self.a, self.u, self.v = np.zeros(K), np.zeros((K, 3)), np.zeros((K, 3))
-        for ku in (0, -1):
+        self.a, self.u, self.v = (np.zeros(K), np.zeros((K, 3)), np.zeros((K, 3))) if velocities else (None, None, None)
+        for ku in (0, -1) if velocities else ():
             for kv in (0, -1):
                 sel = found & (choice[:, 1] == ku) & (choice[:, 2] == kv)
                 if sel.any():
@@ -620,39 +628,44 @@ def distance_gradient(M, phi, ku, kv, far):
     is singular (the frames share a direction: ``d`` is not differentiable there) the ``N``-part is left out.
     """
     K = len(M)
-    m = tuple(M.reshape(K, 4).T)                                            # (m00, m01, m10, m11)
-    n00, n01, n11 = _completion(m, quat.NUMPY)
-    P0, q0, _ = _equation((m[0], m[2], n00, n01), (m[1], m[3], n01, n11), far, quat.NUMPY)
-    u, v = _velocity_of_root(P0, q0, phi, ku, kv, quat.NUMPY)
+    # one item at a time on Python floats (the batches of the sign search are a few items)
+    G = [_distance_gradient(m, p, u, v, f, quat.MATH)
+         for m, p, u, v, f in zip(M.reshape(K, 4).tolist(), *(np.asarray(x).tolist() for x in (phi, ku, kv, far)))]
+    return np.array(G, dtype=float).reshape(K, 2, 2)
+
+
+def _distance_gradient(m, phi, ku, kv, far, xp):
+    """:func:`distance_gradient` of one item (``m`` the entries of ``M``): ``(G00, G01, G10, G11)``."""
+    n00, n01, n11 = _completion(m, xp)
+    P0, q0, _ = _equation((m[0], m[2], n00, n01), (m[1], m[3], n01, n11), far, xp)
+    u, v = _velocity_of_root(P0, q0, phi, ku, kv, xp)
     a = u[0]
-    X1, X2 = _reduced_columns(u, v, a, quat.NUMPY)
-    U, V = (0.0 * a,) + tuple(u), (0.0 * a,) + tuple(v)                    # pure quaternions
+    X1, X2 = _reduced_columns(u, v, a, xp)
+    U, V = (0.0,) + tuple(u), (0.0,) + tuple(v)                            # pure quaternions
     D1 = [x + y - a * z for x, y, z in zip(quat.mul(U, X1), quat.mul(X1, V), X2)]
     D2 = [x + y + a * z for x, y, z in zip(quat.mul(U, X2), quat.mul(X2, V), X1)]
     # the Sylvester equation N C + C N = S for symmetric 2x2 (Cramer's rule; its determinant is 4 tr N det N)
     s00, s01, s11 = D1[2], 0.5 * (D2[2] + D1[3]), D2[3]
     tr, det = n00 + n11, n00 * n11 - n01 * n01
-    scale = np.where(tr * det > 1e-12, 1.0 / np.where(tr * det > 1e-12, 4.0 * tr * det, 1.0), 0.0)
+    scale = 1.0 / (4.0 * tr * det) if tr * det > 1e-12 else 0.0
     c00 = (2 * s00 * (tr * n11 - n01 * n01) - 4 * n01 * n11 * s01 + 2 * n01 * n01 * s11) * scale
     c11 = (2 * s11 * (tr * n00 - n01 * n01) - 4 * n01 * n00 * s01 + 2 * n01 * n01 * s00) * scale
     c01 = (4 * n00 * n11 * s01 - 2 * n00 * n01 * s11 - 2 * n01 * n11 * s00) * scale
-    length = np.sqrt(np.clip(2 * (u[0] ** 2 + u[1] ** 2 + u[2] ** 2 + v[0] ** 2 + v[1] ** 2 + v[2] ** 2) - 2 * a * a, 0, None))
-    inv = 1.0 / np.where(length > 0, length, 1.0)
-    G = np.empty((K, 2, 2))
-    G[:, 0, 0] = (D1[0] - 2 * (m[0] * c00 + m[1] * c01)) * inv
-    G[:, 0, 1] = (D2[0] - 2 * (m[0] * c01 + m[1] * c11)) * inv
-    G[:, 1, 0] = (D1[1] - 2 * (m[2] * c00 + m[3] * c01)) * inv
-    G[:, 1, 1] = (D2[1] - 2 * (m[2] * c01 + m[3] * c11)) * inv
-    return G
+    length2 = 2 * (u[0] ** 2 + u[1] ** 2 + u[2] ** 2 + v[0] ** 2 + v[1] ** 2 + v[2] ** 2) - 2 * a * a
+    inv = 1.0 / math.sqrt(length2) if length2 > 0 else 1.0
+    return ((D1[0] - 2 * (m[0] * c00 + m[1] * c01)) * inv, (D2[0] - 2 * (m[0] * c01 + m[1] * c11)) * inv,
+            (D1[1] - 2 * (m[2] * c00 + m[3] * c01)) * inv, (D2[1] - 2 * (m[2] * c01 + m[3] * c11)) * inv)
 
 
 def frame_logs(M, *, grid: int = GRID) -> ReducedLogs:
     """:class:`ReducedLogs` of frames with :math:`M = Y_1^TY_2` (``(K, 2, 2)``), ``N`` from ``M``, ranking accuracy (pruned scan).
 
+    The lengths and roots only (no velocities: :func:`stiefel_log` builds the geodesic).
+
     For targets near ones whose roots are known, :class:`NearbyLogs` is faster.
     """
     M = np.asarray(M, dtype=float)
-    return ReducedLogs(M, _completed(M), grid, prune=True)
+    return ReducedLogs(M, _completed(M), grid, prune=True, velocities=False)
 
 
 def frame_distance(M, *, grid: int = GRID):

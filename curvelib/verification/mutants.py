@@ -156,7 +156,7 @@ MUTANTS = [
            "planar/stiefel.py", "    t1, t2 = (m[0], m[2], n00, n01), (m[1], m[3], n01, n11)",
            "    t1, t2 = (m[0], m[1], n00, n01), (m[2], m[3], n01, n11)"),
     Mutant("gradient-drops-n-part", "the derivative of the Stiefel distance in M without the part through N(M)",
-           "planar/stiefel.py", "    G[:, 0, 0] = (D1[0] - 2 * (m[0] * c00 + m[1] * c01)) * inv", "    G[:, 0, 0] = D1[0] * inv"),
+           "planar/stiefel.py", "    return ((D1[0] - 2 * (m[0] * c00 + m[1] * c01)) * inv,", "    return (D1[0] * inv,"),
     Mutant("stiefel-exp-quaternion", "the quaternion of the reduced velocity takes (B01 - B10) / 2 for its k-part",
            "planar/stiefel.py", "0.5 * (B[..., 0, 1] + B[..., 1, 0])\n", "0.5 * (B[..., 0, 1] - B[..., 1, 0])\n"),
     Mutant("sweep-flip-adds", "the sweep adds a flipped edge's value instead of subtracting it twice", "planar/signs.py",
