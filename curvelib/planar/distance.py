@@ -403,7 +403,8 @@ def distances_to(c1, shapes, *, modulo_scaling: bool = False, modulo_starting_po
 def _stiefel_search(cands, m, search):
     """The candidate with the smallest Stiefel distance: ``(shift, signs)``.
 
-    Candidates are evaluated exactly (:func:`curvelib.planar.stiefel.frame_logs`) in the order of their
+    Candidates are evaluated exactly (:func:`curvelib.planar.stiefel.frame_logs` for the first eight,
+    :class:`curvelib.planar.stiefel.NearbyLogs` from the best root so far for later ones) in the order of their
     lower bounds until the next bound exceeds the best distance found; the sweep then descends by
     single sign flips from its four best candidates, each step trying the three flips that the
     derivative of the distance with respect to ``M`` predicts to help most.
