@@ -290,7 +290,7 @@ def _completed(M):
 
 
 def _far(t1, t2, xp):
-    """Whether :math:`t_2\bar t_1` is near :math:`-i` (the branch of :func:`curvelib.planar._quaternions.rotation_taking_i_to`)."""
+    r"""Whether :math:`t_2\bar t_1` is near :math:`-i` (the branch of :func:`curvelib.planar._quaternions.rotation_taking_i_to`)."""
     w1 = t2[1] * t1[0] - t2[0] * t1[1] - t2[3] * t1[2] + t2[2] * t1[3]          # i-part of t2 conj(t1)
     dot = t1[0] * t2[0] + t1[1] * t2[1] + t1[2] * t2[2] + t1[3] * t2[3]
     return w1 < -0.5 * xp.sqrt(xp.maximum(1.0 - dot * dot, 0.0))
@@ -629,13 +629,14 @@ def distance_gradient(M, phi, ku, kv, far):
     """
     K = len(M)
     # one item at a time on Python floats (the batches of the sign search are a few items)
-    G = [_distance_gradient(m, p, u, v, f, quat.MATH)
+    G = [_distance_gradient(m, p, u, v, f)
          for m, p, u, v, f in zip(M.reshape(K, 4).tolist(), *(np.asarray(x).tolist() for x in (phi, ku, kv, far)))]
     return np.array(G, dtype=float).reshape(K, 2, 2)
 
 
-def _distance_gradient(m, phi, ku, kv, far, xp):
-    """:func:`distance_gradient` of one item (``m`` the entries of ``M``): ``(G00, G01, G10, G11)``."""
+def _distance_gradient(m, phi, ku, kv, far):
+    """:func:`distance_gradient` of one item in Python floats (``m`` the entries of ``M``): ``(G00, G01, G10, G11)``."""
+    xp = quat.MATH
     n00, n01, n11 = _completion(m, xp)
     P0, q0, _ = _equation((m[0], m[2], n00, n01), (m[1], m[3], n01, n11), far, xp)
     u, v = _velocity_of_root(P0, q0, phi, ku, kv, xp)

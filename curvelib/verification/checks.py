@@ -368,7 +368,7 @@ def check_conservation():
     Each quantity is compared with an independent evaluation at sampled times: the energy with
     :math:`u^TMu` of the dense momentum matrix, the angular momentum's ``[0, 1]`` entry with
     :math:`G_c(u, Jc)` (the pairing of the momentum with the rotation :math:`Jc`, :math:`J` the quarter
-    turn), the scaling momentum with :math:`\frac{d}{dt}\\log\\ell_c` by central differences of the
+    turn), the scaling momentum with :math:`\\frac{d}{dt}\\log\\ell_c` by central differences of the
     length; then their drifts along the path.
     """
     rng = np.random.default_rng(12)
