@@ -262,6 +262,7 @@ rows:
             tests/test_planar_distance.py::test_sweep_totals_are_the_sums_of_their_patterns,
             tests/test_planar_distance.py::test_lift_angles_are_the_principal_angles_of_the_svd,
             tests/test_planar_distance.py::test_the_quick_distance_is_the_validated_one_and_declines_bad_input,
+            tests/test_planar_distance.py::test_many_shapes_are_aligned_a_chunk_at_a_time,
             tests/test_distances.py::test_success_means_the_residual_is_within_tol]
     chapter: distances
     mutants: [stiefel-part-factor, sign-choice-chordal, stiefel-exp-quaternion,

@@ -241,3 +241,21 @@ def test_the_quick_distance_is_the_validated_one_and_declines_bad_input(rng):
     with pytest.raises(ValueError, match="zero-length edge"):
         cl.distance(collapsed, c2)
     np.testing.assert_allclose(cl.distance(np.asfortranarray(c1), c2), cl.distance(c1, c2), rtol=1e-12)
+
+
+def test_many_shapes_are_aligned_a_chunk_at_a_time(rng):
+    """Forty shapes, sixteen at a time (``align_lifts`` takes them in chunks): the distances of ``planar_distance``
+    one pair at a time, and the alignments of one pass over all of them."""
+    from curvelib.planar.distance import distances_to, grassmann_alignment
+    from curvelib.planar.lift import closed_frame
+
+    c1 = smooth_polygon(rng, 12)
+    shapes = np.array([(1 + k / 40) * np.roll(smooth_polygon(rng, 12), k % 12, axis=0) for k in range(40)])
+    opts = {"modulo_scaling": True, "modulo_starting_point": True}
+    chunked = distances_to(c1, shapes, chunk=16, **opts)
+    one_by_one = [planar_distance(c1, s, modulo_rotations=True, sign_search="sweep", **opts).distance for s in shapes]
+    np.testing.assert_allclose(chunked, one_by_one, rtol=1e-12)
+    Y1, Ys = closed_frame(c1)[0], np.array([closed_frame(s)[0] for s in shapes])
+    for got, whole in zip(grassmann_alignment(Y1, Ys, modulo_starting_point=True, chunk=16),
+                          grassmann_alignment(Y1, Ys, modulo_starting_point=True, chunk=64)):
+        np.testing.assert_array_equal(got, whole)
