@@ -22,6 +22,7 @@ import numpy as np
 
 from . import _kernels as kern
 from ._validation import (
+    _FLOAT,
     as_polygon,
     as_vertex_field,
     check_closed,
@@ -118,8 +119,6 @@ def _planar_metric(c, h, k, closed):
         value = float(value / total)
     return value if value - value == 0.0 else None
 
-
-_FLOAT = np.dtype(np.float64)
 
 
 def momentum(c, h, *, closed: bool = True) -> np.ndarray:

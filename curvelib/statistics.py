@@ -25,7 +25,7 @@ import numpy as np
 from ._validation import as_polygon, check_bool
 from .planar.distance import grassmann_alignment
 from .planar.grassmann import grassmann_log
-from .planar.lift import basic_mapping, frame_of_lift
+from .planar.lift import basic_mapping, complex_edges, frame_of_lift, lift_of_frame
 from .planar.stiefel import stiefel_exp
 
 __all__ = ["frechet_mean", "FrechetMean", "tangent_pca", "TangentPCA", "knn_classify", "procrustes_distance_matrix"]
@@ -45,16 +45,13 @@ def _frames(shapes):
         raise ValueError(f"shape statistics are for planar polygons (n, 2), got d = {n[1]}")
     P = np.array(shapes)
     P -= P.mean(axis=1, keepdims=True)
-    e = np.roll(P, -1, axis=1) - P
-    Y, r = frame_of_lift(np.sqrt((e[..., 0] + 1j * e[..., 1]) * (n[0] / np.pi)))
+    Y, r = frame_of_lift(np.sqrt(complex_edges(P) * (n[0] / np.pi)))
     return P, Y, r
 
 
 def polygon_of_frame(Y, r):
     """The centred closed polygon ``(n, 2)`` of a frame ``Y`` (``(n, 2)``) and radius ``r`` (``r^2 = 2`` length)."""
-    n = len(Y)
-    w = (Y[:, 0] + 1j * Y[:, 1]) * (r / np.sqrt(4 * np.pi / n))
-    return basic_mapping(w)
+    return basic_mapping(lift_of_frame(Y, r))
 
 
 @dataclass

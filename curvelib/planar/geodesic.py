@@ -17,7 +17,7 @@ import numpy as np
 
 from .. import _kernels as kern
 from .._validation import as_times, as_vertex_field, check_closed
-from .lift import basic_mapping, frame_of_lift, planar_polygon, raw_lift, raw_lift_velocity
+from .lift import basic_mapping, frame_of_lift, lift_of_frame, planar_polygon, raw_lift, raw_lift_velocity
 from .sphere import sphere_coefficients
 from .stiefel import stiefel_exp
 
@@ -73,9 +73,7 @@ class ClosedLiftGeodesic:
 
     def __call__(self, tau):
         r, s = self.times(tau)
-        Y = self.frames(s)
-        x = Y * (r / np.sqrt(2 * self.weight))[:, None, None]
-        return x[..., 0] + 1j * x[..., 1]
+        return lift_of_frame(self.frames(s), r)
 
 
 def exact_planar_geodesic(c0, u0, t, *, closed: bool = True, collapse_tol: float = 1e-8,

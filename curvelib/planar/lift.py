@@ -19,7 +19,7 @@ import numpy as np
 from .. import _kernels as kern
 from .._validation import as_polygon, as_vertex_field, check_closed, edges_are_clean, is_plain_planar
 
-__all__ = ["lift", "unit_lift", "lift_velocity", "velocity_from_lift", "basic_mapping", "closed_frame", "frame_velocity",
+__all__ = ["lift", "unit_lift", "lift_of_frame", "lift_velocity", "velocity_from_lift", "basic_mapping", "closed_frame", "frame_velocity",
            "velocity_from_frame"]
 
 
@@ -82,6 +82,15 @@ def frame_of_unit_lift(u):
     return np.stack([u.real, u.imag], -1)
 
 
+def lift_of_frame(Y, r):
+    r"""The lift ``w`` (complex, ``(..., n)``) of frames ``Y`` (``(..., n, 2)``) and radii ``r`` (``(...)``).
+
+    The inverse of :func:`frame_of_lift`: :math:`w = (Y_0 + iY_1)\,r/\sqrt{2\Delta\theta}`, :math:`\Delta\theta = 2\pi/n`.
+    """
+    scale = np.asarray(r) / np.sqrt(4 * np.pi / Y.shape[-2])
+    return unit_lift_of_frame(Y) * (scale[..., None] if scale.ndim else scale)
+
+
 def raw_lift(c, closed=True):
     """The principal lift of a validated polygon (no checks)."""
     ne = len(c) - (not closed)                                     # edges; dtheta = 2 pi / ne
@@ -128,7 +137,7 @@ def velocity_from_lift(w, dw, *, closed: bool = True) -> np.ndarray:
     h = np.zeros(n, complex)
     h[1:] = np.cumsum(dh[:n - 1])
     h -= h @ kern.section_weights(n, closed)
-    return np.stack([h.real, h.imag], -1)
+    return frame_of_unit_lift(h)
 
 
 def basic_mapping(w, *, closed: bool = True) -> np.ndarray:
@@ -172,7 +181,7 @@ def frame_of_lift(w):
     """
     n = w.shape[-1]
     weight = 2 * np.pi / n
-    x = np.stack([w.real, w.imag], -1)
+    x = frame_of_unit_lift(w)
     r = np.sqrt(weight * np.einsum("...ij,...ij->...", x, x))
     return x * (np.sqrt(2 * weight) / r)[..., None, None], r
 
@@ -220,10 +229,9 @@ def frame_velocity(c, h, Y, r):
     """
     n = len(c)
     weight = 2 * np.pi / n
-    w = (Y[:, 0] + 1j * Y[:, 1]) * (r / np.sqrt(2 * weight))
+    w = lift_of_frame(Y, r)
     dw = raw_lift_velocity(c, h, w)
-    dx = np.stack([dw.real, dw.imag], -1)
-    x = np.stack([w.real, w.imag], -1)
+    dx, x = frame_of_unit_lift(dw), frame_of_unit_lift(w)
     rho = weight * np.sum(x * dx) / r**2
     return float(rho), np.sqrt(2 * weight) * (dx - rho * x) / r
 
@@ -234,4 +242,4 @@ def velocity_from_frame(Y, r, rho, dY):
     weight = 2 * np.pi / n
     x = Y * (r / np.sqrt(2 * weight))
     dx = rho * x + dY * (r / np.sqrt(2 * weight))
-    return velocity_from_lift(x[:, 0] + 1j * x[:, 1], dx[:, 0] + 1j * dx[:, 1])
+    return velocity_from_lift(unit_lift_of_frame(x), unit_lift_of_frame(dx))

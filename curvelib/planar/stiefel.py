@@ -62,7 +62,7 @@ from scipy.optimize import brentq
 from . import _quaternions as quat
 
 __all__ = ["StiefelGeodesic", "StiefelLog", "stiefel_exp", "stiefel_log", "frame_distance", "polar_complement",
-           "reduced_frame_distance", "ReducedLogs", "NearbyLogs", "frame_logs", "distance_gradient"]
+           "ReducedLogs", "NearbyLogs", "frame_logs", "distance_gradient"]
 
 #: Angles of the grid on which the scalar equation of the logarithm is scanned for sign changes.
 GRID = 64
@@ -528,8 +528,7 @@ class ReducedLogs(_Roots):
     Attributes: ``length`` (K,) (``nan`` where none was found), ``a`` (K,), ``u, v`` (K, 3), ``code``
     (K,): 0 = shorter than pi (minimal), 1 = the shortest geodesic with :math:`|u|, |v| < 2\pi`,
     longer than pi, 2 = none found; ``phi, ku, kv`` (K,), the root and the branches of the
-    logarithms; :attr:`residual` the largest entry of the reduced endpoint error.  ``velocities=False``
-    leaves ``a, u, v`` (and so :attr:`residual`) out, for callers that need the lengths and roots only.
+    logarithms.  ``velocities=False`` leaves ``a, u, v`` out, for callers that need the lengths and roots only.
     For targets near ones whose roots are known, :class:`NearbyLogs` is faster.
     """
 
@@ -575,14 +574,6 @@ class ReducedLogs(_Roots):
         self.code = np.where(~found | (length >= 2 * np.pi), 2, np.where(length < np.pi, 0, 1))
         self.length = np.where(found, length, np.nan)
         self.phi, self.ku, self.kv = choice[:, 0], choice[:, 1].astype(int), choice[:, 2].astype(int)
-
-    @property
-    def residual(self):
-        """The largest entry of the reduced endpoint error of each geodesic, ``(K,)``."""
-        first, second = _reduced_columns(tuple(self.u.T), tuple(self.v.T), self.a, quat.NUMPY)
-        end = np.stack([np.stack(first, -1), np.stack(second, -1)], -1)
-        return np.abs(end - np.concatenate([self.M, self.N], -2)).max(axis=(1, 2))
-
 
 
 class NearbyLogs(_Roots):
@@ -679,12 +670,6 @@ def frame_distance(M, *, grid: int = GRID):
     """
     M = np.asarray(M, dtype=float)
     return frame_logs(M.reshape(-1, 2, 2), grid=grid).length.reshape(M.shape[:-2])
-
-
-def reduced_frame_distance(M, N, *, grid: int = GRID):
-    """:func:`frame_distance` with the completion ``N`` given: ``(length, code)`` for batches ``(K, 2, 2)``."""
-    logs = ReducedLogs(np.asarray(M, float), np.asarray(N, float), grid)
-    return logs.length, logs.code
 
 
 @dataclass
