@@ -9,6 +9,7 @@ dependencies:
   - pip
   - numpy=2.4.6
   - scipy=1.17.1
+  - numba=0.68.1
   - threadpoolctl=3.8.0
   - tqdm=4.70.1
   - matplotlib=3.11.2

@@ -263,6 +263,9 @@ rows:
             tests/test_planar_distance.py::test_lift_angles_are_the_principal_angles_of_the_svd,
             tests/test_planar_distance.py::test_the_quick_distance_is_the_validated_one_and_declines_bad_input,
             tests/test_planar_distance.py::test_many_shapes_are_aligned_a_chunk_at_a_time,
+            tests/test_compiled.py::test_the_edges_and_the_metric_sums_are_the_numpy_ones,
+            tests/test_compiled.py::test_the_open_distance_is_the_sphere_distance_of_the_best_signs,
+            tests/test_compiled.py::test_the_compiled_sweep_is_the_numpy_sweep,
             tests/test_distances.py::test_success_means_the_residual_is_within_tol]
     chapter: distances
     mutants: [stiefel-part-factor, sign-choice-chordal, stiefel-exp-quaternion,

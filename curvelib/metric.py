@@ -21,6 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _kernels as kern
+from ._compiled import planar_metric_sums
 from ._validation import (
     _FLOAT,
     as_polygon,
@@ -85,40 +86,25 @@ def metric(c, h, k, *, closed: bool = True) -> float:
 
 
 def _planar_metric(c, h, k, closed):
-    r""":func:`metric` for planar float arrays in complex arithmetic, validated by its own result; ``None`` otherwise.
+    r""":func:`metric` for planar float arrays in one compiled pass, validated by its own result; ``None`` otherwise.
 
-    With the vertices as complex numbers (a zero-copy view of the ``(n, 2)`` arrays) the sum is
-    :math:`\operatorname{Re}\sum_i \overline{\Delta h_i}\,\Delta k_i/\ell_i`, one BLAS ``vdot``.  The checks
-    of :func:`as_polygon` come free: every entry of ``c`` enters an edge, so a finite total length
-    with no edge below ``1e-14`` of it proves ``c`` finite and immersed (stricter than the rule of
-    :func:`curvelib._validation.check_polygon_edges`), and a NaN or infinity in ``h`` or ``k`` makes the value
-    non-finite.  Anything else (other types, shapes, a short edge, a non-finite value) returns
-    ``None``, and :func:`metric` validates in full, raising the error that names the problem.
+    :func:`curvelib._compiled.planar_metric_sums` returns the sum with the length and the shortest
+    edge.  The checks of :func:`as_polygon` come free: every entry of ``c`` enters an edge, so a
+    finite total length with no edge below ``1e-14`` of it proves ``c`` finite and immersed (stricter
+    than the rule of :func:`curvelib._validation.check_polygon_edges`), and a NaN or infinity in ``h``
+    or ``k`` makes the value non-finite.  Anything else (other types, shapes, a short edge, a
+    non-finite value) returns ``None``, and :func:`metric` validates in full, raising the error that
+    names the problem.
     """
     if not ((closed is True or closed is False) and is_plain_planar(c, True) and type(h) is np.ndarray
             and type(k) is np.ndarray and h.dtype == _FLOAT and k.dtype == _FLOAT and h.shape == c.shape
             and k.shape == c.shape and h.flags.c_contiguous and k.flags.c_contiguous):
         return None
-    with np.errstate(all="ignore"):                  # non-finite input is reported by the full validation
-        zc, zh, zk = c.view(complex)[:, 0], h.view(complex)[:, 0], k.view(complex)[:, 0]
-        ell = np.abs(zc[1:] - zc[:-1])
-        total = np.add.reduce(ell)
-        value = np.vdot(zh[1:] - zh[:-1], (zk[1:] - zk[:-1]) / ell)
-        shortest = np.minimum.reduce(ell)
-        total, value, shortest = float(total), value.real, float(shortest)
-        if closed:                                   # the closing edge, in Python's complex arithmetic
-            try:
-                last = abs(zc.item(0) - zc.item(-1))
-                value += ((zh.item(0) - zh.item(-1)).conjugate() * (zk.item(0) - zk.item(-1))).real / last
-            except (OverflowError, ZeroDivisionError):
-                return None
-            total += last
-            shortest = min(shortest, last)
-        if not edges_are_clean(shortest, total):     # a collapsed or non-finite polygon (also total = 0)
-            return None
-        value = float(value / total)
+    value, total, shortest = planar_metric_sums(c, h, k, closed)
+    if not edges_are_clean(shortest, total):         # a collapsed or non-finite polygon (also total = 0)
+        return None
+    value = value / total
     return value if value - value == 0.0 else None
-
 
 
 def momentum(c, h, *, closed: bool = True) -> np.ndarray:

@@ -68,7 +68,7 @@ def test_jupyter_book_is_version_1():
 
 
 def test_the_core_imports_neither_matplotlib_nor_ipywidgets():
-    """`import curvelib` needs numpy and scipy only; plotting and widgets load on first use."""
+    """`import curvelib` needs numpy, scipy and numba only; plotting and widgets load on first use."""
     import subprocess
     code = ("import sys, curvelib, curvelib.verification; "
             "print(sorted(m for m in ('matplotlib', 'ipywidgets', 'IPython') if m in sys.modules))")
@@ -79,9 +79,9 @@ def test_the_core_imports_neither_matplotlib_nor_ipywidgets():
     assert lazy.strip() == "True"
 
 
-def test_core_dependencies_are_numpy_and_scipy():
+def test_core_dependencies_are_numpy_scipy_and_numba():
     project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
-    assert sorted(canonicalize_name(Requirement(r).name) for r in project["dependencies"]) == ["numpy", "scipy"]
+    assert sorted(canonicalize_name(Requirement(r).name) for r in project["dependencies"]) == ["numba", "numpy", "scipy"]
     plot = {canonicalize_name(Requirement(r).name) for r in project["optional-dependencies"]["plot"]}
     assert plot == {"matplotlib", "ipywidgets"}
     parallel = {canonicalize_name(Requirement(r).name) for r in project["optional-dependencies"]["parallel"]}

@@ -39,7 +39,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .. import _kernels as kern
-from .._validation import as_polygon_pair, check_bool
+from .._compiled import open_lift_distance, sweep_alignment
+from .._validation import as_polygon_pair, check_bool, edges_are_clean, is_plain_planar
 from ..rotations import rotation_matrix
 from .geodesic import exact_planar_geodesic
 from .grassmann import grassmann_log, lift_angles, oriented_angles
@@ -241,6 +242,15 @@ def quick_distance(c1, c2, closed, scale_invariant, modulo_rotations, modulo_sca
     """
     if closed is not True and closed is not False:
         return None
+    if closed is False and modulo_rotations is False:
+        # the open form in one compiled pass, which measures the edges for the light checks as it goes
+        if not (is_plain_planar(c1, False) and is_plain_planar(c2, False) and c1.shape == c2.shape):
+            return None
+        scale_invariant, _, modulo_scaling, _, _ = check_options(closed, scale_invariant, False, modulo_scaling,
+                                                                 modulo_starting_point, sign_search, len(c1))
+        check_bool(check_collapse, "check_collapse")
+        dist, L1, s1, L2, s2 = open_lift_distance(c1, c2, scale_invariant, modulo_scaling, np.empty(len(c1) - 1))
+        return dist if edges_are_clean(s1, L1) and edges_are_clean(s2, L2) else None
     first, second = checked_edges(c1, closed), checked_edges(c2, closed)
     if (first is None or second is None or c1.shape != c2.shape
             or not has_exact_form(2, len(c1), closed, modulo_rotations is True)):
@@ -257,31 +267,42 @@ def quick_distance(c1, c2, closed, scale_invariant, modulo_rotations, modulo_sca
 def _open(c1, c2, scale_invariant, modulo_rotations, modulo_scaling, edges):
     n = len(c1)
     weight = 2 * np.pi / (n - 1)
-    w1, w2 = (np.sqrt(e * ((n - 1) / np.pi)) for e, _ in edges)                # sqrt(2 edge / dtheta)
-    z = np.conj(w1) * w2 * weight                 # <x1_i, x2_i> = Re z_i, per edge
-    rotation = np.eye(2)
+    r1, r2 = (float(np.sqrt(2 * L)) for _, L in edges)                      # r^2 = 2 length
+    rotation, phase, flat = np.eye(2), 1.0, not scale_invariant
+    if modulo_scaling:
+        scale, r2_eff = (r1 / r2) ** 2, r1
+    else:
+        scale, r2_eff = 1.0, r2
+
+    def lifts():
+        w1, w2 = (np.sqrt(e * ((n - 1) / np.pi)) for e, _ in edges)            # sqrt(2 edge / dtheta)
+        return w1, w2
+
+    def second(w2):                              # the second lift, signed, turned and scaled
+        return s * w2 * (phase * (r2_eff / r2))
+
     if modulo_rotations:
         # rotating c2 by psi multiplies w2 by exp(i psi / 2): maximise |sum_i s_i z_i| over signs and psi; the
         # best signs for each direction of the sum are the sweep's candidates
+        w1, w2 = lifts()
+        z = np.conj(w1) * w2 * weight             # <x1_i, x2_i> = Re z_i, per edge
         sweep = Sweep(z, z[:, None], symmetric=True)                 # |sum_i s_i z_i| is the same for -s
         totals = sweep.totals[:, 0]
         k = int(np.abs(totals).argmax())
         s = sweep.pattern((), k)
         phase = np.conj(totals[k]) / abs(totals[k]) if totals[k] != 0 else 1.0    # aligns sum s_i z_i with R+
         rotation = rotation_matrix(2 * np.angle(phase))
-        w2 = w2 * phase
+        dist = sphere_log(w1, second(w2), weight, flat=flat, radii=(r1, r2_eff), velocity=False)[1]
     else:
-        s = np.where(np.real(z) >= 0, 1.0, -1.0)
-    x1, x2 = w1, s * w2
-    scale, (r1, r2) = 1.0, (np.sqrt(2 * L) for _, L in edges)                  # r^2 = 2 length
-    if modulo_scaling:
-        x2, scale, r2 = x2 * (r1 / r2), (r1 / r2) ** 2, r1
-    flat = not scale_invariant
-    dist = sphere_log(x1, x2, weight, flat=flat, radii=(r1, r2), velocity=False)[1]
+        # the signs are explicit (Re <x1_i, s_i x2_i> >= 0): one compiled pass
+        s = np.empty(n - 1)
+        dist = open_lift_distance(np.ascontiguousarray(c1), np.ascontiguousarray(c2), scale_invariant, modulo_scaling,
+                                  s)[0]
     space = "sphere" if scale_invariant else "cone over sphere"
 
     def velocity():
-        dx0 = sphere_log(x1, x2, weight, flat=flat, radii=(r1, r2))[0]
+        w1, w2 = lifts()
+        dx0 = sphere_log(w1, second(w2), weight, flat=flat, radii=(r1, r2_eff))[0]
         return velocity_from_lift(w1, dx0, closed=False), None
 
     return PlanarDistance(dist, "converged", "closed form on the " + ("line times the sphere of lifts" if scale_invariant
@@ -323,28 +344,32 @@ def align_lifts(u, vs, *, modulo_starting_point: bool = False, search: str = "sw
     :math:`(\operatorname{Re}u, \operatorname{Im}u)`).  With :math:`Z = \sum_i\bar u_is_iv_i` and
     :math:`Z' = \sum_iu_is_iv_i`, the cosines of the oriented principal angles are :math:`(|Z| \pm |Z'|)/2`, so a
     candidate costs two absolute values and two arccosines (to rank them; the winner's angles are then
-    computed accurately).  The sweep's candidates (:class:`curvelib.planar.signs.Sweep`, ``symmetric``:
-    :math:`-Y = YR(\pi)` is the same oriented plane) of every shape and shift are one array computation.
+    computed accurately).  The sweep's candidates (those of :class:`curvelib.planar.signs.Sweep`, ``symmetric``:
+    :math:`-Y = YR(\pi)` is the same oriented plane) are swept one shape and shift at a time in compiled
+    code (:func:`curvelib._compiled.sweep_alignment`, O(n log n) each, no candidate arrays); the
+    exhaustive search is one array computation over all patterns.
     Returns ``(shifts (m,), signs (m, n), aligned (m, n), theta (m, 2), Z (m,))``: ``aligned[j]`` is
     ``signs[j] * vs[j]`` relabelled by ``shifts[j]``, ``theta`` its principal angles and ``Z`` its rotation part.
-    The shapes are taken ``chunk`` at a time (with the starting-point quotient the candidates of one shape
-    take :math:`32n^2` bytes).
+    The shapes are taken ``chunk`` at a time (the exhaustive candidates of one shape with the starting-point
+    quotient take :math:`2^{n+4}n` bytes).
     """
     m, n = vs.shape
     if m > chunk:
         parts = [align_lifts(u, vs[lo:lo + chunk], modulo_starting_point=modulo_starting_point, search=search,
                              chunk=chunk) for lo in range(0, m, chunk)]
         return tuple(np.concatenate(arrays) for arrays in zip(*parts))
+    if search != "exhaustive":
+        vs = np.ascontiguousarray(vs, dtype=complex)
+        shifts, signs, aligned = np.empty(m, np.int64), np.empty((m, n)), np.empty((m, n), complex)
+        theta, Z = np.empty((m, 2)), np.empty(m, complex)
+        sweep_alignment(np.ascontiguousarray(u, dtype=complex), vs, modulo_starting_point, shifts, signs, aligned, theta, Z)
+        return shifts, signs, aligned, theta, Z
     rolled = vs[:, _cyclic(n)] if modulo_starting_point else vs[:, None, :]          # (m, S, n)
     values = np.empty(rolled.shape + (2,), complex)
     np.multiply(np.conj(u), rolled, out=values[..., 0])                             # rotation parts
     np.multiply(u, rolled, out=values[..., 1])                                      # reflection parts
-    if search == "exhaustive":
-        patterns = all_patterns(n, first_positive=True)                             # s and -s: the same plane
-        totals = np.einsum("pi,msik->mspk", patterns, values)
-    else:
-        sweep = Sweep(values[..., 0], values, symmetric=True)
-        totals = sweep.totals                                                       # (m, S, C, 2)
+    patterns = all_patterns(n, first_positive=True)                                 # s and -s: the same plane
+    totals = np.einsum("pi,msik->mspk", patterns, values)
     cosines = np.abs(totals) @ _HALF_SUM_DIFFERENCE                             # (|Z| + |Z'|, |Z| - |Z'|) / 2
     np.clip(cosines, -1.0, 1.0, out=cosines)                                    # round-off
     angles = np.arccos(cosines, out=cosines)
@@ -352,16 +377,8 @@ def align_lifts(u, vs, *, modulo_starting_point: bool = False, search: str = "sw
     C = cost.shape[-1]
     best = cost.reshape(m, -1).argmin(axis=1)
     shifts, k = best // C, best % C
-    rows = np.arange(m)
-    if search == "exhaustive":
-        signs = patterns[k]
-    else:
-        order = sweep.order[rows, shifts]                                     # (m, n)
-        rank = np.empty_like(order)
-        rank[rows[:, None], order] = np.arange(n)
-        signs = np.where(rank <= k[:, None], -1.0, 1.0)
-        signs *= sweep.start[rows, shifts]
-    aligned = signs * rolled[rows, shifts]
+    signs = patterns[k]
+    aligned = signs * rolled[np.arange(m), shifts]
     theta, Z = lift_angles(u, aligned)
     return shifts, signs, aligned, theta, Z
 

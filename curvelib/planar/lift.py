@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import _kernels as kern
+from .._compiled import polygon_edges
 from .._validation import as_polygon, as_vertex_field, check_closed, edges_are_clean, is_plain_planar
 
 __all__ = ["lift", "unit_lift", "lift_of_frame", "lift_velocity", "velocity_from_lift", "basic_mapping", "closed_frame", "frame_velocity",
@@ -65,10 +66,8 @@ def checked_edges(c, closed=True):
     """
     if not is_plain_planar(c, closed):
         return None
-    with np.errstate(all="ignore"):
-        e = complex_edges(c, closed)
-        ell = np.abs(e)
-        total, shortest = float(np.add.reduce(ell)), float(np.minimum.reduce(ell))
+    e = np.empty(len(c) if closed else len(c) - 1, complex)
+    total, shortest = polygon_edges(c, closed, e)                    # one compiled pass
     return (e, total) if edges_are_clean(shortest, total) else None
 
 

@@ -60,14 +60,13 @@ import numpy as np
 from scipy.optimize import brentq
 
 from . import _quaternions as quat
+from ._compiled_stiefel import distance_gradients, hinted_root, nearby_roots, refine_roots
 
 __all__ = ["StiefelGeodesic", "StiefelLog", "stiefel_exp", "stiefel_log", "frame_distance", "polar_complement",
            "ReducedLogs", "NearbyLogs", "frame_logs", "distance_gradient"]
 
 #: Angles of the grid on which the scalar equation of the logarithm is scanned for sign changes.
 GRID = 64
-#: Up to this many roots the refinement runs on Python floats (one root at a time), above it on arrays.
-_SCALAR_ROOTS = 24
 _TWO_PI = 2 * np.pi
 #: The grid's first angle: an irrational fraction of a cell, so that no grid angle sits on a typical root.
 _GRID_OFFSET = 0.3819660112501051 * _TWO_PI / GRID
@@ -271,18 +270,6 @@ def _completion(m, xp):
     return (c00 + sd) / scale, c01 / scale, (c11 + sd) / scale
 
 
-def _target_equation(m, xp, far=None):
-    """``(far, c)`` of the reduced target ``[M; N]``, ``N`` the :func:`_completion` of ``M`` (entries ``m``): for :func:`_scalar`.
-
-    ``far`` (the branch of :func:`_constants`) is decided from the target unless given.
-    """
-    n00, n01, n11 = _completion(m, xp)
-    t1, t2 = (m[0], m[2], n00, n01), (m[1], m[3], n01, n11)              # the columns of [M; N]
-    if far is None:
-        far = _far(t1, t2, xp)
-    return far, _equation(t1, t2, far, xp)[2]
-
-
 def _completed(M):
     """``N`` of :func:`_completion` for ``M`` of shape ``(K, 2, 2)``."""
     n00, n01, n11 = _completion(tuple(M.reshape(-1, 4).T), quat.NUMPY)
@@ -322,17 +309,6 @@ def _branch_i(re, im, jk2, k, xp):
     return theta / s * im, theta, s
 
 
-def _rate(re, im, jk2, theta, s):
-    r"""The derivative of the i-part of the logarithm when ``(re, im)`` turn at unit rate: ``(re, im)' = (-im, re)``.
-
-    :math:`\mathrm{im}^2 + \mathrm{re}^2\,\mathrm{im}^2/s^2 + \mathrm{re}\,\theta\,|jk|^2/s^3`; on the (1, i) plane
-    (:math:`|jk| = 0`, :math:`s = |\mathrm{im}|`) it is 1, also at :math:`\mathrm{im} = 0`.
-    """
-    s2 = s * s
-    share = xp_where(s2 > 1e-280, im * im / s2, 1.0)
-    return im * im + re * re * share + re * theta * (jk2 / s2) / s
-
-
 def xp_where(condition, a, b):
     """``np.where`` for arrays, a conditional expression for Python floats."""
     if isinstance(condition, (bool, np.bool_)):
@@ -340,65 +316,35 @@ def xp_where(condition, a, b):
     return np.where(condition, a, b)
 
 
-def _scalar(phi, c, ku, kv, xp, derivative=False):
-    r"""``(g, [g',] theta_P, theta_Q, a)``: the scalar equation of the logarithm at the angle ``phi``.
+def _scalar(phi, c, ku, kv, xp):
+    r"""``(g, theta_P, theta_Q, a)``: the scalar equation of the logarithm at the angle ``phi`` (on the grid of the scan).
 
     With :math:`P = P_0e^{i\varphi}` the (1, i) parts of ``P`` turn with :math:`\varphi` and its (j, k)
     norm is fixed; likewise for :math:`R = e^{i\beta}q_0`, :math:`\beta = a - \varphi`.  ``c`` holds
-    ``(p0, p1, |p_jk|^2, q0, q1, |q_jk|^2)``.
+    ``(p0, p1, |p_jk|^2, q0, q1, |q_jk|^2)``.  Its derivative, for Newton's method, is in
+    :func:`curvelib.planar._compiled_stiefel.scalar_equation`.
     """
     p0, p1, jkp, q0, q1, jkq = c
     cs, sn = xp.cos(phi), xp.sin(phi)
     re, im = p0 * cs - p1 * sn, p0 * sn + p1 * cs
-    a, theta_p, sp = _branch_i(re, im, jkp, ku, xp)
+    a, theta_p, _ = _branch_i(re, im, jkp, ku, xp)
     b = a - phi
     cb, sb = xp.cos(b), xp.sin(b)
     req, imq = cb * q0 - sb * q1, cb * q1 + sb * q0
-    vi, theta_q, sq = _branch_i(req, imq, jkq, kv, xp)
-    if not derivative:
-        return vi - a, theta_p, theta_q, a
-    da = _rate(re, im, jkp, theta_p, sp)
-    return vi - a, (da - 1.0) * _rate(req, imq, jkq, theta_q, sq) - da, theta_p, theta_q, a
+    vi, theta_q, _ = _branch_i(req, imq, jkq, kv, xp)
+    return vi - a, theta_p, theta_q, a
 
 
 def _squared_length(theta_p, theta_q, a):
     return 2 * theta_p * theta_p + 2 * theta_q * theta_q - 2 * a * a
 
 
-def _newton(fun, lo, hi, glo, xp, anything, ghi=None):
-    """Safeguarded Newton steps for a root of ``fun`` (returning ``(g, g')``) in the bracket ``[lo, hi]``.
-
-    ``glo`` (and ``ghi``, if known) are the values at the ends.
-    """
-    x = 0.5 * (lo + hi)
-    if ghi is None:
-        ghi = fun(hi)[0]
-    secant = lo - glo * (hi - lo) / xp.where(ghi != glo, ghi - glo, 1.0)
-    x = xp.where((secant > lo) & (secant < hi), secant, x)
-    for _ in range(40):
-        gx, dg = fun(x)
-        same = gx * glo > 0                                    # the root lies in [x, hi]
-        lo, glo, hi = xp.where(same, x, lo), xp.where(same, gx, glo), xp.where(same, hi, x)
-        newton = x - gx / xp.where(dg != 0, dg, 1.0)
-        step = xp.where((newton >= lo) & (newton <= hi) & (dg != 0), newton, 0.5 * (lo + hi))
-        moved = abs(step - x)
-        x = step
-        if not anything((moved > 4e-16 * (1.0 + abs(x))) & (abs(gx) > 1e-16)):
-            break
-    return x
-
-
 def _refine(c, item, lo, hi, glo, ku, kv):
-    """Roots of ``g`` in the brackets ``[lo, hi]`` of the items ``item``: Python floats for a few, arrays for many."""
-    if len(item) <= _SCALAR_ROOTS:                             # one root at a time, on Python floats
-        x = np.empty(len(item))
-        for r, k in enumerate(item):
-            ck = tuple(float(v[k, 0]) for v in c)
-            x[r] = _newton(lambda z, ck=ck: _scalar(z, ck, ku, kv, quat.MATH, True)[:2], float(lo[r]), float(hi[r]),
-                           float(glo[r]), quat.MATH, bool)
-        return x
-    ck = tuple(v[item, 0] for v in c)
-    return _newton(lambda z: _scalar(z, ck, ku, kv, quat.NUMPY, True)[:2], lo, hi, glo, quat.NUMPY, np.any)
+    """Roots of ``g`` in the brackets ``[lo, hi]`` of the items ``item`` (safeguarded Newton, compiled:
+    :func:`curvelib.planar._compiled_stiefel.refine_roots`)."""
+    x = np.empty(len(item))
+    refine_roots(np.stack([v[item, 0] for v in c], -1), lo, hi, glo, ku, kv, x)
+    return x
 
 
 #: Within one grid cell the squared length at a root was never found more than 1.3e-4 below the
@@ -446,34 +392,6 @@ def _roots(c, ku, kv, grid, prune=False):
     return item, x, gx, _squared_length(theta_p, theta_q, a)
 
 
-def _hinted_root(c, ku, kv, phi0):
-    """A root of ``g`` near ``phi0``, for a target near one whose root ``phi0`` is known: ``(phi, g, length^2)`` or ``None``.
-
-    A sign flip of one edge moves the target (and its root) a little: Newton's method from ``phi0``;
-    if it does not settle within a few steps, safeguarded Newton in a bracket of one grid cell either
-    side.  All in Python floats (``c`` a tuple of floats).  Any root serves: the caller accepts it only if
-    it is shorter than pi, which makes it the unique minimiser.  ``None`` if neither finds a root.
-    """
-    x = phi0
-    for _ in range(8):
-        g, dg = _scalar(x, c, ku, kv, quat.MATH, True)[:2]
-        step = g / dg if dg != 0 and math.isfinite(g) else math.inf
-        if not abs(step) < 0.5:                                # no root close by in sight: use the bracket
-            break
-        x -= step
-        if abs(step) <= 1e-7:                              # quadratic convergence: now within ~1e-14
-            g, theta_p, theta_q, a = _scalar(x, c, ku, kv, quat.MATH)
-            return x, g, _squared_length(theta_p, theta_q, a)
-    width = _TWO_PI / GRID
-    lo, hi = phi0 - width, phi0 + width
-    glo, ghi = _scalar(lo, c, ku, kv, quat.MATH)[0], _scalar(hi, c, ku, kv, quat.MATH)[0]
-    if not (glo * ghi <= 0 and math.isfinite(glo) and math.isfinite(ghi)):
-        return None
-    x = _newton(lambda z: _scalar(z, c, ku, kv, quat.MATH, True)[:2], lo, hi, glo, quat.MATH, bool, ghi)
-    g, theta_p, theta_q, a = _scalar(x, c, ku, kv, quat.MATH)
-    return x, g, _squared_length(theta_p, theta_q, a)
-
-
 def _velocity_of_root(P0, q0, phi, ku, kv, xp):
     """``(u, v)``: the quaternions (vector parts) of the reduced velocity of the root ``phi`` on the branches ``ku, kv``."""
     u = _branch_log(quat.right_phase(P0, phi, xp), ku, xp)
@@ -483,18 +401,19 @@ def _velocity_of_root(P0, q0, phi, ku, kv, xp):
 def _hinted_geodesic(M, N, hint):
     """``(length, a, u, v)`` of the geodesic to ``[M; N]`` (2x2 each) from the root near ``hint = (phi, ku, kv)``, or ``None``.
 
-    Python floats (:func:`_hinted_root`); only a root shorter than pi is taken (the unique minimiser).
+    The root by :func:`curvelib.planar._compiled_stiefel.hinted_root`, the velocity in Python floats; only a root
+    shorter than pi is taken (the unique minimiser).
     """
     rows = np.concatenate([M, N]).tolist()                                  # the 4x2 target
     t1, t2 = tuple(r[0] for r in rows), tuple(r[1] for r in rows)
     far = _far(t1, t2, quat.MATH)
     P0, q0, c = _equation(t1, t2, far, quat.MATH)
     ku, kv = int(hint[1]), int(hint[2])
-    root = _hinted_root(c, ku, kv, float(hint[0]))
-    if root is None or not (abs(root[1]) < 1e-9 and root[2] < np.pi ** 2):
+    found, phi, g, L2 = hinted_root(*c, ku, kv, float(hint[0]), _TWO_PI / GRID)
+    if not (found and abs(g) < 1e-9 and L2 < np.pi ** 2):
         return None
-    u, v = _velocity_of_root(P0, q0, root[0], ku, kv, quat.MATH)
-    return math.sqrt(max(root[2], 0.0)), u[0], np.array(u), np.array(v)
+    u, v = _velocity_of_root(P0, q0, phi, ku, kv, quat.MATH)
+    return math.sqrt(max(L2, 0.0)), u[0], np.array(u), np.array(v)
 
 
 def _branch_log(p, k, xp):
@@ -580,8 +499,9 @@ class NearbyLogs(_Roots):
     r"""The lengths of the shortest geodesics to targets :math:`M = Y_1^TY_2` (``(K, 2, 2)``) near targets with known roots.
 
     ``hint = (phi, ku, kv)`` (each ``(K,)``) are the roots of nearby targets (a sign flip of one edge:
-    ``M`` moves by that edge's share).  Each target is solved in Python floats (``N`` from ``M``, the
-    constants of the scalar equation, :func:`_hinted_root`): a root near the hint that is shorter than pi
+    ``M`` moves by that edge's share).  Each target is solved in compiled code (``N`` from ``M``, the
+    constants of the scalar equation, Newton's method from the hint:
+    :func:`curvelib.planar._compiled_stiefel.nearby_roots`): a root near the hint that is shorter than pi
     is the unique minimiser (injectivity radius pi).  Targets without one go through :func:`frame_logs`
     (the scan).  Attributes: ``length`` (K,) (``nan`` where no geodesic was found) and those of :meth:`roots`.
     """
@@ -590,15 +510,11 @@ class NearbyLogs(_Roots):
         K = len(M)
         self.M = M
         self.length, self.phi, self.far = np.full(K, np.nan), np.zeros(K), np.zeros(K, bool)
-        phi0, self.ku, self.kv = np.asarray(hint[0], dtype=float), np.array(hint[1], dtype=int), np.array(hint[2], dtype=int)
-        # one target at a time on Python floats: for the dozen targets of a descent step this is faster
-        # than the same computation on arrays (measured), whose cost is the count of numpy calls
-        for k, (m, p, ku, kv) in enumerate(zip(M.reshape(K, 4).tolist(), phi0.tolist(), self.ku.tolist(),
-                                               self.kv.tolist())):
-            self.far[k], c = _target_equation(m, quat.MATH)
-            root = _hinted_root(c, ku, kv, p)
-            if root is not None and abs(root[1]) < 1e-9 and root[2] < np.pi ** 2:   # the unique minimiser
-                self.length[k], self.phi[k] = math.sqrt(max(root[2], 0.0)), root[0]
+        phi0 = np.ascontiguousarray(hint[0], dtype=float)
+        self.ku, self.kv = np.array(hint[1], dtype=np.int64), np.array(hint[2], dtype=np.int64)
+        # one target after the other in compiled code (the dozen targets of a descent step)
+        nearby_roots(np.ascontiguousarray(M, dtype=float).reshape(K, 4), phi0, self.ku, self.kv, _TWO_PI / GRID,
+                     self.length, self.phi, self.far)
         rest = np.flatnonzero(np.isnan(self.length))
         if rest.size:
             logs = frame_logs(M[rest])
@@ -617,36 +533,13 @@ def distance_gradient(M, phi, ku, kv, far):
     In quaternions the columns :math:`X_1 = e^ue^{-ia}e^v`, :math:`X_2 = e^u\,i\,e^{-ia}e^v` of the geodesic at
     ``t = 1`` move with :math:`\dot X_1 = uX_1 + X_1v - aX_2` and :math:`\dot X_2 = uX_2 + X_2v + aX_1`.  Where ``N``
     is singular (the frames share a direction: ``d`` is not differentiable there) the ``N``-part is left out.
+    Compiled, one item after the other (:func:`curvelib.planar._compiled_stiefel.distance_gradients`).
     """
     K = len(M)
-    # one item at a time on Python floats (the batches of the sign search are a few items)
-    G = [_distance_gradient(m, p, u, v, f)
-         for m, p, u, v, f in zip(M.reshape(K, 4).tolist(), *(np.asarray(x).tolist() for x in (phi, ku, kv, far)))]
-    return np.array(G, dtype=float).reshape(K, 2, 2)
-
-
-def _distance_gradient(m, phi, ku, kv, far):
-    """:func:`distance_gradient` of one item in Python floats (``m`` the entries of ``M``): ``(G00, G01, G10, G11)``."""
-    xp = quat.MATH
-    n00, n01, n11 = _completion(m, xp)
-    P0, q0, _ = _equation((m[0], m[2], n00, n01), (m[1], m[3], n01, n11), far, xp)
-    u, v = _velocity_of_root(P0, q0, phi, ku, kv, xp)
-    a = u[0]
-    X1, X2 = _reduced_columns(u, v, a, xp)
-    U, V = (0.0,) + tuple(u), (0.0,) + tuple(v)                            # pure quaternions
-    D1 = [x + y - a * z for x, y, z in zip(quat.mul(U, X1), quat.mul(X1, V), X2)]
-    D2 = [x + y + a * z for x, y, z in zip(quat.mul(U, X2), quat.mul(X2, V), X1)]
-    # the Sylvester equation N C + C N = S for symmetric 2x2 (Cramer's rule; its determinant is 4 tr N det N)
-    s00, s01, s11 = D1[2], 0.5 * (D2[2] + D1[3]), D2[3]
-    tr, det = n00 + n11, n00 * n11 - n01 * n01
-    scale = 1.0 / (4.0 * tr * det) if tr * det > 1e-12 else 0.0
-    c00 = (2 * s00 * (tr * n11 - n01 * n01) - 4 * n01 * n11 * s01 + 2 * n01 * n01 * s11) * scale
-    c11 = (2 * s11 * (tr * n00 - n01 * n01) - 4 * n01 * n00 * s01 + 2 * n01 * n01 * s00) * scale
-    c01 = (4 * n00 * n11 * s01 - 2 * n00 * n01 * s11 - 2 * n01 * n11 * s00) * scale
-    length2 = 2 * (u[0] ** 2 + u[1] ** 2 + u[2] ** 2 + v[0] ** 2 + v[1] ** 2 + v[2] ** 2) - 2 * a * a
-    inv = 1.0 / math.sqrt(length2) if length2 > 0 else 1.0
-    return ((D1[0] - 2 * (m[0] * c00 + m[1] * c01)) * inv, (D2[0] - 2 * (m[0] * c01 + m[1] * c11)) * inv,
-            (D1[1] - 2 * (m[2] * c00 + m[3] * c01)) * inv, (D2[1] - 2 * (m[2] * c01 + m[3] * c11)) * inv)
+    G = np.empty((K, 4))
+    distance_gradients(np.ascontiguousarray(M, dtype=float).reshape(K, 4), *(np.ascontiguousarray(x, dtype=t) for x, t in
+                       ((phi, float), (ku, np.int64), (kv, np.int64), (far, bool))), G)
+    return G.reshape(K, 2, 2)
 
 
 def frame_logs(M, *, grid: int = GRID) -> ReducedLogs:

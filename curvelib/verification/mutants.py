@@ -18,7 +18,8 @@ A mutant's ledger run is restricted to the rows that can see it: :func:`trace_le
 ledger once on the real package and records, per row, every function of curvelib it calls; a
 mutant inside a function changes only the rows that call that function (the other rows run the
 very same code, deterministically, so their statuses cannot change).  A mutant outside every
-function (module or class level) runs all rows.
+function (module or class level) runs all rows.  Compiled (numba) functions run no Python frames:
+the trace wraps their callers' references to them, so a row sees the compiled functions it calls.
 """
 
 from __future__ import annotations
@@ -91,8 +92,10 @@ MUTANTS = [
     # Sections 2-3: operators, metric, cometric
     Mutant("metric-1/length", "the metric G without its 1/length factor", "metric.py",
            "return float((pairing / ell).sum() / ell.sum())", "return float((pairing / ell).sum())"),
-    Mutant("planar-metric-1/length", "the planar (complex) metric without its 1/length factor", "metric.py",
-           "value = float(value / total)", "value = float(value)"),
+    Mutant("planar-metric-1/length", "the planar (compiled) metric without its 1/length factor", "metric.py",
+           "    value = value / total\n", "    value = value\n"),
+    Mutant("planar-metric-no-closing-edge", "the compiled planar metric leaves out the closing edge of closed polygons",
+           "_compiled.py", "    edges = n if closed else n - 1\n", "    edges = n - 1\n"),
     Mutant("momentum-1/length", "the momentum of Theorem 3.5 without its 1/length factor", "metric.py",
            "return kern.d_s_adjoint(ell, kern.edges(h, closed), closed) / ell.sum()",
            "return kern.d_s_adjoint(ell, kern.edges(h, closed), closed)"),
@@ -151,12 +154,13 @@ MUTANTS = [
            "planar/distance.py", "            shift, signs, hint = _stiefel_search(cands, m, search)",
            "            shift, signs, hint = 0, np.where(m[0, :, 0] + m[0, :, 3] >= 0, 1.0, -1.0), None"),
     Mutant("stiefel-log-stops-early", "the root refinement of the Stiefel logarithm stops after one Newton step",
-           "planar/stiefel.py", "    for _ in range(40):\n        gx, dg = fun(x)", "    for _ in range(1):\n        gx, dg = fun(x)"),
-    Mutant("nearby-logs-rows-for-columns", "the scalar equation of a nearby target built from the rows of [M; N], not its columns",
-           "planar/stiefel.py", "    t1, t2 = (m[0], m[2], n00, n01), (m[1], m[3], n01, n11)",
-           "    t1, t2 = (m[0], m[1], n00, n01), (m[2], m[3], n01, n11)"),
+           "planar/_compiled_stiefel.py", "    for _ in range(40):\n        gx, dg, _ = scalar_equation(",
+           "    for _ in range(1):\n        gx, dg, _ = scalar_equation("),
+    Mutant("nearby-logs-rows-for-columns", "the compiled t2 conj(t1) of the reduced target built from the rows of [M; N], not its columns",
+           "planar/_compiled_stiefel.py", "    _, w1, w2, w3 = _mul(m01, m11, n01, n11, m00, -m10, -n00, -n01)",
+           "    _, w1, w2, w3 = _mul(m10, m11, n01, n11, m00, -m01, -n00, -n01)"),
     Mutant("gradient-drops-n-part", "the derivative of the Stiefel distance in M without the part through N(M)",
-           "planar/stiefel.py", "    return ((D1[0] - 2 * (m[0] * c00 + m[1] * c01)) * inv,", "    return (D1[0] * inv,"),
+           "planar/_compiled_stiefel.py", "    return ((D10 - 2 * (m00 * c00 + m01 * c01)) * inv,", "    return (D10 * inv,"),
     Mutant("align-chunks-out-of-order", "align_lifts joins the results of its chunks in reverse order", "planar/distance.py",
            "        return tuple(np.concatenate(arrays) for arrays in zip(*parts))",
            "        return tuple(np.concatenate(arrays[::-1]) for arrays in zip(*parts))"),
@@ -168,9 +172,16 @@ MUTANTS = [
            "planar/signs.py", "keys = np.arctan2(square.imag, square.real)", "keys = np.arctan2(z.imag, z.real)"),
     Mutant("lift-angles-no-reflection", "the principal vectors ignore the reflection part Z' of Y1^T Y2",
            "planar/grassmann.py", "    half = np.arctan2(Zp.imag, Zp.real)\n", "    half = 0.0 * np.arctan2(Zp.imag, Zp.real)\n"),
-    Mutant("grassmann-cost-drops-reflection", "the sign search modulo rotations drops |Z'| from the second angle",
+    Mutant("grassmann-cost-drops-reflection", "the exhaustive sign search modulo rotations drops |Z'| from the second angle",
            "planar/distance.py", "cosines = np.abs(totals) @ _HALF_SUM_DIFFERENCE",
            "cosines = np.abs(totals) @ np.array([[0.5, 0.5], [0.5, 0.0]])"),
+    Mutant("sweep-kernel-drops-reflection", "the compiled sweep modulo rotations drops |Z'| from the second angle",
+           "_compiled.py", "cos2 = min(max(0.5 * (abs(A) - abs(B)), -1.0), 1.0)", "cos2 = min(max(0.5 * abs(A), -1.0), 1.0)"),
+    Mutant("sweep-kernel-keys-unsquared", "the compiled sweep orders the flips by arg a instead of arg(-a^2)",
+           "_compiled.py", "keys[i] = math.atan2(square.imag, square.real)", "keys[i] = math.atan2(a[i].imag, a[i].real)"),
+    Mutant("open-kernel-sign-imaginary", "the compiled open distance signs the edges by Im instead of Re of conj(w1) w2",
+           "_compiled.py", "sign = 1.0 if (w1.conjugate() * w2).real >= 0.0 else -1.0",
+           "sign = 1.0 if (w1.conjugate() * w2).imag >= 0.0 else -1.0"),
     # Theorem 2.8 for smooth curves
     Mutant("thm28-Dsu2-term", "coefficient 0.45 instead of 1/2 on |D_s c_t|^2 D_s c in Theorem 2.8", "smooth.py",
            "- 0.5 * np.einsum(\"ij,ij->i\", ds_u, ds_u)[:, None] * ds_c", "- 0.45 * np.einsum(\"ij,ij->i\", ds_u, ds_u)[:, None] * ds_c"),
@@ -214,7 +225,9 @@ MUTANTS = [
 def apply_mutant(mutant: Mutant, dest: Path) -> Path:
     """Copy the package to ``dest/curvelib`` and apply ``mutant``; returns the copy's root ``dest``."""
     target = Path(dest) / "curvelib"
-    shutil.copytree(PACKAGE, target, ignore=shutil.ignore_patterns("__pycache__"))
+    # numba's compiled kernels are cached in __pycache__, keyed by their file's contents: a copy keeps them,
+    # so only a mutated file's kernels compile again (seconds each); byte code is left behind
+    shutil.copytree(PACKAGE, target, ignore=shutil.ignore_patterns("*.pyc"))
     path = target / mutant.path
     source = path.read_text()
     count = source.count(mutant.old)
@@ -254,26 +267,82 @@ def trace_ledger(entries) -> dict:
     """
     package = str(PACKAGE) + os.sep
     coverage = {}
-    for entry in entries:
-        seen = set()
+    current = [set()]                                      # the set of the entry being run
+    restore = _watch_compiled(package, current)
+    try:
+        for entry in entries:
+            seen = current[0] = set()
 
-        def profile(frame, event, _arg, seen=seen):
-            if event == "call" and frame.f_code.co_filename.startswith(package):
-                seen.add(frame.f_code)
+            def profile(frame, event, _arg, seen=seen):
+                if event == "call" and frame.f_code.co_filename.startswith(package):
+                    seen.add(frame.f_code)
 
-        threading.setprofile(profile)
-        sys.setprofile(profile)
-        try:
-            entry.run(catch=True)
-        finally:
-            sys.setprofile(None)
-            threading.setprofile(None)
-        ranges = {}
-        for code in seen:
-            lines = [line for _, _, line in code.co_lines() if line is not None] + [code.co_firstlineno]
-            ranges.setdefault(code.co_filename[len(package):].replace(os.sep, "/"), []).append((min(lines), max(lines)))
-        coverage[entry.key] = ranges
+            threading.setprofile(profile)
+            sys.setprofile(profile)
+            try:
+                entry.run(catch=True)
+            finally:
+                sys.setprofile(None)
+                threading.setprofile(None)
+            coverage[entry.key] = _ranges(seen, package)
+    finally:
+        restore()
     return coverage
+
+
+def _ranges(seen, package):
+    """``{path relative to the package: [(first line, last line), ...]}`` of the code objects ``seen``."""
+    ranges = {}
+    for code in seen:
+        lines = [line for _, _, line in code.co_lines() if line is not None] + [code.co_firstlineno]
+        ranges.setdefault(code.co_filename[len(package):].replace(os.sep, "/"), []).append((min(lines), max(lines)))
+    return ranges
+
+
+def _watch_compiled(package, current):
+    """Make the calls of the package's compiled (numba) functions visible to :func:`trace_ledger`; returns the undo.
+
+    Compiled code runs no Python frames, so the profiler cannot see it.  Each module of the package that
+    calls a compiled function by a global name (and defines none itself: a compiled caller needs the
+    dispatcher) gets a wrapper that adds, to ``current[0]``, the code of that function and of every compiled
+    function it calls by name, transitively.
+    """
+    try:
+        from numba.core.dispatcher import Dispatcher
+    except ImportError:                                    # no compiled code to see
+        return lambda: None
+
+    def callees(dispatcher):
+        codes, todo = set(), [dispatcher]
+        while todo:
+            py_func = todo.pop().py_func
+            if py_func.__code__ in codes:
+                continue
+            codes.add(py_func.__code__)
+            todo.extend(g for g in (py_func.__globals__.get(name) for name in py_func.__code__.co_names)
+                        if isinstance(g, Dispatcher))
+        return frozenset(codes)
+
+    patched = []
+    for module in list(sys.modules.values()):
+        space = getattr(module, "__dict__", {})
+        if not str(space.get("__file__") or "").startswith(package):
+            continue
+        found = {name: obj for name, obj in space.items() if isinstance(obj, Dispatcher)}
+        if not found or any(obj.py_func.__module__ == module.__name__ for obj in found.values()):
+            continue
+        for name, dispatcher in found.items():
+            def watched(*args, _dispatcher=dispatcher, _codes=callees(dispatcher)):
+                current[0].update(_codes)
+                return _dispatcher(*args)
+
+            patched.append((space, name, dispatcher))
+            space[name] = watched
+
+    def restore():
+        for space, name, dispatcher in patched:
+            space[name] = dispatcher
+    return restore
 
 
 def _target_lines(mutant: Mutant):
