@@ -58,7 +58,7 @@ from .topology import (
 
 __version__ = "0.1.0"
 
-# Modules loaded on first use: the core needs numpy and scipy only.  ``plotting`` and ``widgets``
+# Modules loaded on first use: the core needs numpy, scipy and numba only.  ``plotting`` and ``widgets``
 # need matplotlib and ipywidgets (the ``plot`` extra); ``convergence`` and ``verification`` are
 # heavier studies and checks that a user of the core rarely needs.
 _LAZY_MODULES = ("convergence", "plotting", "verification", "widgets")

@@ -30,8 +30,8 @@ def test_metric_and_momentum_against_dense(rng, n, d):
 
 
 @pytest.mark.parametrize("closed", [True, False])
-def test_planar_metric_in_complex_arithmetic_matches_the_real_formula(rng, closed):
-    """The planar fast path (complex view, one vdot) against the vertex-major formula on a strided copy."""
+def test_the_compiled_planar_metric_matches_the_real_formula(rng, closed):
+    """The planar fast path (one compiled pass) against the vertex-major formula on a strided copy."""
     for n in (3, 4, 17, 64):
         c = random_polygon(rng, n, 2)
         h, k = rng.normal(size=(2, n, 2))

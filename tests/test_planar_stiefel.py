@@ -66,7 +66,7 @@ def test_a_hinted_logarithm_is_the_scanned_one(rng, monkeypatch):
         hint = (logs.phi[0], logs.ku[0], logs.kv[0])
         scanned = st.stiefel_log(Y1, Y2)
         with monkeypatch.context() as patch:                 # the hint settles it: no scan
-            patch.setattr(st, "_roots", lambda *a, **k: pytest.fail("scanned although the hint found the minimiser"))
+            patch.setattr(st, "scan_roots", lambda *a, **k: pytest.fail("scanned although the hint found the minimiser"))
             hinted = st.stiefel_log(Y1, Y2, hint=hint)
         assert hinted.status == scanned.status == "minimal"
         assert hinted.distance == pytest.approx(scanned.distance, rel=1e-12)
@@ -75,8 +75,8 @@ def test_a_hinted_logarithm_is_the_scanned_one(rng, monkeypatch):
         assert far.distance == pytest.approx(scanned.distance, rel=1e-12)
 
 
-def test_nearby_logarithms_are_the_scanned_ones(rng, monkeypatch):
-    """The descent's trial flips (:class:`NearbyLogs`, Python floats from the parent's root): the lengths and roots of
+def test_nearby_logarithms_are_the_scanned_ones(rng):
+    """The descent's trial flips (:class:`NearbyLogs`, compiled, from the parent's root): the lengths and roots of
     the scan of :func:`frame_logs`, without the scan; a hint near no root, or a target beyond pi, is scanned."""
     for n, length in ((5, 0.8), (40, 2.5), (256, 1.2)):
         Y1 = frame(rng, n)
@@ -86,21 +86,22 @@ def test_nearby_logarithms_are_the_scanned_ones(rng, monkeypatch):
         flipped = parent.M - 2.0 * rows[rng.choice(n, size=min(n, 6), replace=False)]   # one sign flip each
         hint = tuple(np.repeat(x, len(flipped)) for x in (parent.phi, parent.ku, parent.kv))
         scanned = st.frame_logs(flipped)
-        with monkeypatch.context() as patch:
-            if n > 5:                                # a small share: the hint settles every flip, no scan
-                patch.setattr(st, "_roots", lambda *a, **k: pytest.fail("scanned although the hint found the minimiser"))
-            near = st.NearbyLogs(flipped, hint)
+        near = st.NearbyLogs(flipped, hint)
+        if n > 5:                                    # a small share: the hint settles every flip, no scan
+            assert not near.scanned.any()
         np.testing.assert_allclose(near.length, scanned.length, rtol=1e-12)
         np.testing.assert_allclose(np.angle(np.exp(1j * (near.phi - scanned.phi))), 0.0, atol=1e-9)
         np.testing.assert_array_equal(near.far, scanned.far)
         np.testing.assert_allclose(near.gradient(), scanned.gradient(), atol=1e-6)
     off = st.NearbyLogs(flipped, (hint[0] + 2.5, hint[1], hint[2]))          # far from the root: scanned
     np.testing.assert_allclose(off.length, scanned.length, rtol=1e-12)
+    assert off.scanned.all()
     Y2 = st.stiefel_exp(Y1, tangent(rng, Y1, 3.6))([1.0])[0]                 # beyond pi: not certified, scanned
     beyond = st.frame_logs((Y1.T @ Y2)[None])
     assert beyond.length[0] > np.pi
     near = st.NearbyLogs(beyond.M, (beyond.phi, beyond.ku, beyond.kv))
     np.testing.assert_allclose(near.length, beyond.length, rtol=1e-12)
+    assert near.scanned.all()
 
 
 def test_beyond_pi_the_scan_finds_a_geodesic_at_most_as_long(rng):

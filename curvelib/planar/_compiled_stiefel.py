@@ -16,8 +16,10 @@ from __future__ import annotations
 import math
 
 import numba
+import numpy as np
 
-__all__ = ["nearby_roots", "refine_roots", "hinted_root", "target_equation", "scalar_equation", "distance_gradients"]
+__all__ = ["nearby_roots", "hinted_root", "target_equation", "scalar_equation", "distance_gradients", "scan_roots",
+           "descend"]
 
 _jit = numba.njit(cache=True, error_model="numpy", nogil=True)
 _TWO_PI = 2.0 * math.pi
@@ -33,6 +35,14 @@ def _mul(p0, p1, p2, p3, q0, q1, q2, q3):
 
 
 @_jit
+def _far(a0, a1, a2, a3, b0, b1, b2, b3):
+    r"""Whether :math:`t_2\bar t_1` is near :math:`-i` for the columns ``t1 = a``, ``t2 = b`` (the branch of :func:`_constants`)."""
+    w1 = b1 * a0 - b0 * a1 - b3 * a2 + b2 * a3              # i-part of t2 conj(t1)
+    dot = a0 * b0 + a1 * b1 + a2 * b2 + a3 * b3
+    return w1 < -0.5 * math.sqrt(max(1.0 - dot * dot, 0.0))
+
+
+@_jit
 def _reduced_target(m00, m01, m10, m11):
     r"""``(n00, n01, n11, far)``: :math:`N = (I - M^TM)^{1/2}` in closed form and the branch of :func:`_constants`.
 
@@ -44,19 +54,19 @@ def _reduced_target(m00, m01, m10, m11):
     if not scale > 0.0:
         scale = 1.0
     n00, n01, n11 = (c00 + sd) / scale, c01 / scale, (c11 + sd) / scale
-    w1 = m11 * m00 - m01 * m10 - n11 * n00 + n01 * n01      # i-part of t2 conj(t1)
-    dot = m00 * m01 + m10 * m11 + n00 * n01 + n01 * n11
-    return n00, n01, n11, w1 < -0.5 * math.sqrt(max(1.0 - dot * dot, 0.0))
+    return n00, n01, n11, _far(m00, m10, n00, n01, m01, m11, n01, n11)
 
 
 @_jit
-def _constants(m00, m01, m10, m11, n00, n01, n11, far):
-    r"""``(P0, q0)`` (quaternion 4-tuples): :math:`P_0\,i\,\bar P_0 = t_2\bar t_1` and :math:`q_0 = \bar P_0t_1`.
+def _constants(a0, a1, a2, a3, b0, b1, b2, b3, far):
+    r"""``(P0, q0)`` (quaternion 4-tuples) for the columns ``t1 = a``, ``t2 = b``.
+
+    :math:`P_0\,i\,\bar P_0 = t_2\bar t_1` and :math:`q_0 = \bar P_0t_1`.
 
     :math:`P_0` is the shortest arc from ``i`` to :math:`w = t_2\bar t_1`, or through ``j`` where ``far``
     (``curvelib.planar._quaternions.rotation_taking_i_to``).
     """
-    _, w1, w2, w3 = _mul(m01, m11, n01, n11, m00, -m10, -n00, -n01)
+    _, w1, w2, w3 = _mul(b0, b1, b2, b3, a0, -a1, -a2, -a3)
     s = 1.0 / math.sqrt(w1 * w1 + w2 * w2 + w3 * w3)        # pure and unit to round-off
     w1, w2, w3 = w1 * s, w2 * s, w3 * s
     if far:
@@ -65,19 +75,26 @@ def _constants(m00, m01, m10, m11, n00, n01, n11, far):
         P0, P1, P2, P3 = 1.0 + w1, 0.0, -w3, w2
     s = 1.0 / math.sqrt(P0 * P0 + P1 * P1 + P2 * P2 + P3 * P3)
     P = (P0 * s, P1 * s, P2 * s, P3 * s)
-    return P, _mul(P[0], -P[1], -P[2], -P[3], m00, m10, n00, n01)
+    return P, _mul(P[0], -P[1], -P[2], -P[3], a0, a1, a2, a3)
+
+
+@_jit
+def _equation_constants(P, q):
+    """``(p0, p1, |p_jk|^2, q0, q1, |q_jk|^2)``: the constants of :func:`scalar_equation` from ``P0, q0``."""
+    return P[0], P[1], P[2] * P[2] + P[3] * P[3], q[0], q[1], q[2] * q[2] + q[3] * q[3]
 
 
 @_jit
 def target_equation(m00, m01, m10, m11):
     r"""``(far, p0, p1, |p_jk|^2, q0, q1, |q_jk|^2)``: the branch and the constants of the scalar equation for :math:`[M; N]`.
 
-    :func:`_reduced_target`, then :func:`_constants`: the constants are the (1, i) parts and the (j, k)
-    norms of :math:`P_0` and :math:`q_0`.
+    :func:`_reduced_target`, then :func:`_constants` of the columns :math:`(m_{00}, m_{10}, n_{00}, n_{01})` and
+    :math:`(m_{01}, m_{11}, n_{01}, n_{11})`.
     """
     n00, n01, n11, far = _reduced_target(m00, m01, m10, m11)
-    P, q = _constants(m00, m01, m10, m11, n00, n01, n11, far)
-    return far, P[0], P[1], P[2] * P[2] + P[3] * P[3], q[0], q[1], q[2] * q[2] + q[3] * q[3]
+    P, q = _constants(m00, m10, n00, n01, m01, m11, n01, n11, far)
+    p0, p1, jkp, q0, q1, jkq = _equation_constants(P, q)
+    return far, p0, p1, jkp, q0, q1, jkq
 
 
 @_jit
@@ -170,37 +187,6 @@ def hinted_root(p0, p1, jkp, q0, q1, jkq, ku, kv, phi0, width):
 
 
 @_jit
-def nearby_roots(M, phi0, ku, kv, width, length, phi, far):
-    r"""Shortest-geodesic roots of the targets ``M`` (``(K, 4)``, entries 00, 01, 10, 11) near the roots ``phi0`` (``(K,)``).
-
-    For each target: :func:`target_equation`, then :func:`hinted_root` on the branches ``ku, kv``
-    (``(K,)`` integers) within ``width`` of ``phi0``.  A root is accepted only if it solves the equation
-    to 1e-9 and is shorter than pi (then it is the unique minimiser: the injectivity radius is pi).
-    Writes ``length`` (``nan`` where none was accepted), ``phi`` and ``far`` (each ``(K,)``).
-    """
-    for k in range(M.shape[0]):
-        f, p0, p1, jkp, q0, q1, jkq = target_equation(M[k, 0], M[k, 1], M[k, 2], M[k, 3])
-        far[k] = f
-        found, x, g, L2 = hinted_root(p0, p1, jkp, q0, q1, jkq, ku[k], kv[k], phi0[k], width)
-        if found and abs(g) < 1e-9 and L2 < math.pi ** 2:
-            length[k], phi[k] = math.sqrt(max(L2, 0.0)), x
-        else:
-            length[k], phi[k] = math.nan, 0.0
-
-
-@_jit
-def refine_roots(C, lo, hi, glo, ku, kv, x):
-    """Roots of the scalar equations with constants ``C`` (``(K, 6)``) in the brackets ``[lo, hi]`` (``(K,)`` each), into ``x``.
-
-    ``glo`` holds the values at ``lo``; branches ``ku, kv`` for all.  Safeguarded Newton (:func:`_bracketed`).
-    """
-    for r in range(C.shape[0]):
-        p0, p1, jkp, q0, q1, jkq = C[r, 0], C[r, 1], C[r, 2], C[r, 3], C[r, 4], C[r, 5]
-        ghi = scalar_equation(hi[r], p0, p1, jkp, q0, q1, jkq, ku, kv)[0]
-        x[r] = _bracketed(lo[r], hi[r], glo[r], ghi, p0, p1, jkp, q0, q1, jkq, ku, kv)
-
-
-@_jit
 def _branch_log(p0, p1, p2, p3, k):
     """Vector part of the logarithm on branch ``k`` of a unit quaternion (``curvelib.planar.stiefel._branch_log``)."""
     s = max(math.sqrt(p1 * p1 + p2 * p2 + p3 * p3), 1e-150)
@@ -222,7 +208,7 @@ def _exp_pure(u0, u1, u2):
 def _gradient(m00, m01, m10, m11, phi, ku, kv, far):
     """``(G00, G01, G10, G11)`` of :func:`distance_gradients` for one item."""
     n00, n01, n11, _ = _reduced_target(m00, m01, m10, m11)
-    P, q = _constants(m00, m01, m10, m11, n00, n01, n11, far)
+    P, q = _constants(m00, m10, n00, n01, m01, m11, n01, n11, far)
     # the reduced velocity of the root: u from P0 e^{i phi}, v from e^{i (a - phi)} q0 (a = u_1)
     c, s = math.cos(phi), math.sin(phi)
     u = _branch_log(P[0] * c - P[1] * s, P[0] * s + P[1] * c, P[2] * c + P[3] * s, P[3] * c - P[2] * s, ku)
@@ -267,3 +253,153 @@ def distance_gradients(M, phi, ku, kv, far, G):
     """
     for k in range(M.shape[0]):
         G[k, 0], G[k, 1], G[k, 2], G[k, 3] = _gradient(M[k, 0], M[k, 1], M[k, 2], M[k, 3], phi[k], ku[k], kv[k], far[k])
+
+
+@_jit
+def _consider(x, p0, p1, jkp, q0, q1, jkq, ku, kv, best):
+    """``best = (L2, phi, ku, kv)`` updated with the root ``x`` if it solves the equation (to 1e-9) and is shorter."""
+    g, _, L2 = scalar_equation(x, p0, p1, jkp, q0, q1, jkq, ku, kv)
+    if math.isfinite(g) and abs(g) < 1e-9 and math.isfinite(L2) and L2 < best[0]:
+        return L2, x, ku, kv
+    return best
+
+
+@_jit
+def _scan(a0, a1, a2, a3, b0, b1, b2, b3, grid, offset, prune, margin, gs, ls):
+    """``(L2, phi, ku, kv, far)`` of :func:`scan_roots` for one target (columns ``a``, ``b``); ``gs, ls`` are work arrays."""
+    step = _TWO_PI / grid
+    f = _far(a0, a1, a2, a3, b0, b1, b2, b3)
+    P, q = _constants(a0, a1, a2, a3, b0, b1, b2, b3, f)
+    p0, p1, jkp, q0, q1, jkq = _equation_constants(P, q)
+    best = (math.inf, 0.0, 0, 0)
+    for pair in range(4):
+        if pair == 1 and best[0] < math.pi ** 2:               # the first branches gave the unique minimiser
+            break
+        bu, bv = (0, 0) if pair == 0 else ((-1, 0) if pair == 1 else ((0, -1) if pair == 2 else (-1, -1)))
+        for j in range(grid):
+            gs[j], _, ls[j] = scalar_equation(offset + j * step, p0, p1, jkp, q0, q1, jkq, bu, bv)
+        gs[grid], ls[grid] = gs[0], ls[0]
+        lead, lead_bound = -1, math.inf
+        if prune:                                                # the most promising cell first
+            for j in range(grid):
+                if gs[j] * gs[j + 1] <= 0 and math.isfinite(gs[j]) and math.isfinite(gs[j + 1]):
+                    bound = min(ls[j], ls[j + 1])
+                    if bound < lead_bound:
+                        lead, lead_bound = j, bound
+            if lead < 0:
+                continue
+        cutoff = math.inf
+        if prune:
+            lo, hi = offset + lead * step, offset + (lead + 1) * step
+            ghi = scalar_equation(hi, p0, p1, jkp, q0, q1, jkq, bu, bv)[0]
+            x = _bracketed(lo, hi, gs[lead], ghi, p0, p1, jkp, q0, q1, jkq, bu, bv)
+            g, _, L2x = scalar_equation(x, p0, p1, jkp, q0, q1, jkq, bu, bv)
+            cutoff = L2x + margin if abs(g) < 1e-9 else math.inf
+            best = _consider(x, p0, p1, jkp, q0, q1, jkq, bu, bv, best)
+        for j in range(grid):
+            if j == lead or not (gs[j] * gs[j + 1] <= 0 and math.isfinite(gs[j]) and math.isfinite(gs[j + 1])):
+                continue
+            if prune and not min(ls[j], ls[j + 1]) < cutoff:
+                continue
+            lo, hi = offset + j * step, offset + (j + 1) * step
+            ghi = scalar_equation(hi, p0, p1, jkp, q0, q1, jkq, bu, bv)[0]
+            x = _bracketed(lo, hi, gs[j], ghi, p0, p1, jkp, q0, q1, jkq, bu, bv)
+            best = _consider(x, p0, p1, jkp, q0, q1, jkq, bu, bv, best)
+    return best[0], best[1], best[2], best[3], f
+
+
+@_jit
+def scan_roots(T, grid, offset, prune, margin, L2, phi, ku, kv, far):
+    r"""The shortest geodesics to the reduced targets ``T`` (``(K, 8)``: the columns :math:`t_1, t_2` of :math:`[M; N]`).
+
+    For each target the scalar equation is scanned for sign changes on ``grid`` angles (from ``offset``;
+    the last cell closes up with the first value) on the branches ``(ku, kv) = (0, 0)``, then, unless a
+    root shorter than pi was found, on ``(-1, 0), (0, -1), (-1, -1)``.  Each sign change is refined by
+    safeguarded Newton; with ``prune``, per branch pair, first the cell whose squared length at its ends
+    is smallest, then only the cells whose smaller end value is within ``margin`` of that root's.
+    Writes ``L2`` (the squared length of the shortest root, ``inf`` if none), ``phi``, ``ku``, ``kv`` and
+    ``far`` (each ``(K,)``).
+    """
+    gs, ls = np.empty(grid + 1), np.empty(grid + 1)
+    for k in range(T.shape[0]):
+        L2[k], phi[k], ku[k], kv[k], far[k] = _scan(T[k, 0], T[k, 1], T[k, 2], T[k, 3], T[k, 4], T[k, 5], T[k, 6],
+                                                    T[k, 7], grid, offset, prune, margin, gs, ls)
+
+
+@_jit
+def _nearby(m00, m01, m10, m11, phi0, ku, kv, width, grid, offset, margin, gs, ls):
+    """``(length, phi, ku, kv, far, scanned)``: the shortest geodesic to ``M`` from the root near ``phi0``, else by the scan.
+
+    A root near the hint (:func:`hinted_root`) is accepted if it solves the equation to 1e-9 and is
+    shorter than pi: then it is the unique minimiser (the injectivity radius is pi).  Otherwise the
+    pruned scan of :func:`scan_roots` decides (``scanned``); ``nan`` length if neither finds a geodesic.
+    """
+    f, p0, p1, jkp, q0, q1, jkq = target_equation(m00, m01, m10, m11)
+    found, x, g, L2 = hinted_root(p0, p1, jkp, q0, q1, jkq, ku, kv, phi0, width)
+    if found and abs(g) < 1e-9 and L2 < math.pi ** 2:          # the unique minimiser
+        return math.sqrt(max(L2, 0.0)), x, ku, kv, f, False
+    n00, n01, n11, _ = _reduced_target(m00, m01, m10, m11)
+    L2, x, bu, bv, f = _scan(m00, m10, n00, n01, m01, m11, n01, n11, grid, offset, True, margin, gs, ls)
+    return (math.sqrt(max(L2, 0.0)) if L2 < math.inf else math.nan), x, bu, bv, f, True
+
+
+@_jit
+def nearby_roots(M, phi0, width, grid, offset, margin, length, phi, ku, kv, far, scanned):
+    r"""Shortest geodesics to the targets ``M`` (``(K, 4)``, entries 00, 01, 10, 11) near the roots ``phi0`` (``(K,)``).
+
+    :func:`_nearby` for each target, from the branches ``ku, kv`` of its hint (``(K,)`` integers, updated
+    where the scan decides).  Writes ``length`` (``nan`` where no geodesic was found), ``phi``, ``far`` and
+    ``scanned`` (each ``(K,)``).
+    """
+    gs, ls = np.empty(grid + 1), np.empty(grid + 1)
+    for k in range(M.shape[0]):
+        length[k], phi[k], ku[k], kv[k], far[k], scanned[k] = _nearby(M[k, 0], M[k, 1], M[k, 2], M[k, 3], phi0[k], ku[k],
+                                                                      kv[k], width, grid, offset, margin, gs, ls)
+
+
+@_jit
+def descend(m, shifts, signs, dist, M, phi, ku, kv, far, tries, width, grid, offset, margin):
+    r"""Single-flip descent of the sign search (:func:`curvelib.planar.distance._descend`), one start after the other.
+
+    ``m`` (``(S, n, 4)``): each edge's share of :math:`M = Y_1^TY_2` for every shift.  Start ``a`` has the
+    shift ``shifts[a]``, the signs ``signs[a]`` (``(A, n)``), the distance ``dist[a]`` and the root of its
+    logarithm (``M[a]`` (``(A, 4)``), ``phi, ku, kv, far``).  Each step ranks the flips by the first-order
+    change :math:`-2s_i\langle\partial d/\partial M, m_i\rangle` (:func:`_gradient`), solves the ``tries`` most
+    promising from the start's root (:func:`_nearby`) and takes the best if it shortens the distance by
+    more than 1e-13; a start stops when no tried flip helps (at most ``4 n`` steps).  Updates the arrays.
+    """
+    n = m.shape[1]
+    gs, ls = np.empty(grid + 1), np.empty(grid + 1)
+    change = np.empty(n)
+    picked = np.empty(tries, np.int64)
+    for a in range(shifts.shape[0]):
+        e = m[shifts[a]]
+        for _ in range(4 * n):
+            G = _gradient(M[a, 0], M[a, 1], M[a, 2], M[a, 3], phi[a], ku[a], kv[a], far[a])
+            for i in range(n):
+                change[i] = -2.0 * signs[a, i] * (G[0] * e[i, 0] + G[1] * e[i, 1] + G[2] * e[i, 2] + G[3] * e[i, 3])
+            for t in range(tries):                             # the tries smallest changes, in order
+                j = -1
+                for i in range(n):
+                    taken = False
+                    for r in range(t):
+                        taken = taken or picked[r] == i
+                    if not taken and (j < 0 or change[i] < change[j]):
+                        j = i
+                picked[t] = j
+            best = (math.inf, 0.0, 0, 0, False, -1)
+            for t in range(tries):
+                i = picked[t]
+                s = 2.0 * signs[a, i]
+                f0, f1, f2, f3 = M[a, 0] - s * e[i, 0], M[a, 1] - s * e[i, 1], M[a, 2] - s * e[i, 2], M[a, 3] - s * e[i, 3]
+                length, x, bu, bv, f, _ = _nearby(f0, f1, f2, f3, phi[a], ku[a], kv[a], width, grid, offset, margin, gs, ls)
+                if length < best[0]:                            # (a nan length is never taken)
+                    best = (length, x, bu, bv, f, i)
+            if not best[0] < dist[a] - 1e-13:
+                break
+            i = best[5]
+            s = 2.0 * signs[a, i]
+            for k in range(4):
+                M[a, k] -= s * e[i, k]
+            signs[a, i] = -signs[a, i]
+            dist[a], phi[a], ku[a], kv[a], far[a] = best[0], best[1], best[2], best[3], best[4]

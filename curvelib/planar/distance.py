@@ -47,7 +47,7 @@ from .grassmann import grassmann_log, lift_angles, oriented_angles
 from .lift import checked_edges, complex_edges, frame_of_unit_lift, unit_lift, unit_lift_of_frame, velocity_from_frame, velocity_from_lift
 from .signs import Sweep, all_patterns, edge_products, rotation_phases
 from .sphere import sphere_log
-from .stiefel import NearbyLogs, distance_gradient, frame_logs, stiefel_exp, stiefel_log
+from .stiefel import NearbyLogs, descend_flips, frame_logs, stiefel_exp, stiefel_log
 
 __all__ = ["planar_distance", "PlanarDistance", "EXHAUSTIVE_UP_TO", "distances_to", "grassmann_alignment", "align_lifts",
            "has_exact_form"]
@@ -466,41 +466,19 @@ class _SearchFailure(RuntimeError):
 
 
 def _descend(m, starts, tries=3):
-    """Single-flip descent from each start ``(shift, signs, distance, roots)``, all starts at once.
+    """Single-flip descent from each start ``(shift, signs, distance, roots)`` (:func:`curvelib.planar.stiefel.descend_flips`).
 
     Each trial's logarithm starts from its parent's root (a flip moves ``M`` by one edge's share).
     Returns ``(shift, signs, distance, (phi, ku, kv))`` per start.
     """
-    n = m.shape[1]
-    shifts = np.array([s for s, _, _, _ in starts])
-    signs = np.array([s for _, s, _, _ in starts])
+    shifts = np.array([s for s, _, _, _ in starts], dtype=np.int64)
+    signs = np.array([s for _, s, _, _ in starts], dtype=float)
     dist = np.array([d for _, _, d, _ in starts], dtype=float)
-    roots = [np.concatenate([r[k] for _, _, _, r in starts]) for k in range(5)]     # M, phi, ku, kv, far
-    active = np.ones(len(starts), bool)
-    for _ in range(4 * n):
-        idx = np.flatnonzero(active)
-        if idx.size == 0:
-            break
-        rows = np.arange(len(idx))[:, None]
-        grad = distance_gradient(*(r[idx] for r in roots)).reshape(-1, 4)
-        mk = m[shifts[idx]]
-        change = -2.0 * signs[idx] * np.einsum("ak,aik->ai", grad, mk)      # first-order change of each flip
-        picks = np.argsort(change, axis=1)[:, :tries]
-        flipped = roots[0][idx].reshape(-1, 1, 4) - 2.0 * (signs[idx][rows, picks][..., None] * mk[rows, picks])
-        logs = NearbyLogs(flipped.reshape(-1, 2, 2), tuple(np.repeat(r[idx], tries) for r in roots[1:4]))
-        trial = np.where(np.isfinite(logs.length), logs.length, np.inf).reshape(len(idx), tries)
-        j = np.argmin(trial, axis=1)
-        better = trial[rows[:, 0], j] < dist[idx] - 1e-13
-        for a, r, k, ok in zip(idx, rows[:, 0], picks[rows[:, 0], j], better):
-            if ok:
-                signs[a, k] *= -1.0
-                dist[a] = trial[r, j[r]]
-                new = logs.roots([r * tries + j[r]])
-                for field_, value in zip(roots, new):
-                    field_[a] = value[0]
-        active[idx[~better]] = False
-    return [(int(s), sg, float(d), (roots[1][a], roots[2][a], roots[3][a]))
-            for a, (s, sg, d) in enumerate(zip(shifts, signs, dist))]
+    M, phi, ku, kv, far = (np.ascontiguousarray(np.concatenate([r[k] for _, _, _, r in starts]), dtype=t) for k, t in
+                           enumerate((float, float, np.int64, np.int64, bool)))
+    M = M.reshape(len(starts), 4)
+    descend_flips(m, shifts, signs, dist, M, phi, ku, kv, far, tries)
+    return [(int(s), sg, float(d), (phi[a], ku[a], kv[a])) for a, (s, sg, d) in enumerate(zip(shifts, signs, dist))]
 
 
 def _closed(c1, c2, scale_invariant, modulo_rotations, modulo_scaling, modulo_starting_point, search, check_collapse,

@@ -47,6 +47,10 @@ shortest one (the injectivity radius), with no scan (:class:`NearbyLogs`, ``stie
 The derivative of the distance in ``M`` (:func:`distance_gradient`), which ranks the flips, is the first
 variation of the length: the end velocity of the geodesic.
 
+The scalar equation, the scan, the nearby roots and the gradient run in compiled code, one target
+after the other (:mod:`curvelib.planar._compiled_stiefel`); the geodesics (exponential, velocities)
+stay in numpy.
+
 Triangles (``n = 3``) are excluded: :math:`V_2(\mathbb R^3)` is not totally geodesic in
 :math:`V_2(\mathbb R^4)` for distances (a shorter path may leave :math:`\mathbb R^3`).
 """
@@ -60,10 +64,10 @@ import numpy as np
 from scipy.optimize import brentq
 
 from . import _quaternions as quat
-from ._compiled_stiefel import distance_gradients, hinted_root, nearby_roots, refine_roots
+from ._compiled_stiefel import descend, distance_gradients, hinted_root, nearby_roots, scan_roots
 
 __all__ = ["StiefelGeodesic", "StiefelLog", "stiefel_exp", "stiefel_log", "frame_distance", "polar_complement",
-           "ReducedLogs", "NearbyLogs", "frame_logs", "distance_gradient"]
+           "ReducedLogs", "NearbyLogs", "frame_logs", "distance_gradient", "descend_flips"]
 
 #: Angles of the grid on which the scalar equation of the logarithm is scanned for sign changes.
 GRID = 64
@@ -284,7 +288,10 @@ def _far(t1, t2, xp):
 
 
 def _equation(t1, t2, far, xp):
-    """``(P0, q0, c)``: :func:`_constants` and the constants ``c`` of :func:`_scalar` for the columns ``t1, t2``."""
+    """``(P0, q0, c)``: :func:`_constants` and the constants ``c`` of the scalar equation for the columns ``t1, t2``.
+
+    (:func:`curvelib.planar._compiled_stiefel.scalar_equation`; for the velocity of a root, in Python floats or arrays.)
+    """
     P0, q0 = _constants(t1, t2, far, xp)
     return P0, q0, (P0[0], P0[1], P0[2] * P0[2] + P0[3] * P0[3], q0[0], q0[1], q0[2] * q0[2] + q0[3] * q0[3])
 
@@ -298,17 +305,6 @@ def _constants(t1, t2, far, xp):
     return P0, quat.mul(quat.conj(P0), t1)
 
 
-def _branch_i(re, im, jk2, k, xp):
-    """``(i-part, theta, s)`` of the logarithm on branch ``k`` of the unit quaternion with (1, i) parts ``re, im``.
-
-    ``jk2`` is the squared norm of its (j, k) part, ``theta`` the signed angle of the branch (its
-    square is the squared norm of the logarithm) and ``s`` the norm of the vector part.
-    """
-    s = xp.maximum(xp.sqrt(im * im + jk2), 1e-150)
-    theta = xp.atan2(s, re) + _TWO_PI * k
-    return theta / s * im, theta, s
-
-
 def xp_where(condition, a, b):
     """``np.where`` for arrays, a conditional expression for Python floats."""
     if isinstance(condition, (bool, np.bool_)):
@@ -316,80 +312,10 @@ def xp_where(condition, a, b):
     return np.where(condition, a, b)
 
 
-def _scalar(phi, c, ku, kv, xp):
-    r"""``(g, theta_P, theta_Q, a)``: the scalar equation of the logarithm at the angle ``phi`` (on the grid of the scan).
-
-    With :math:`P = P_0e^{i\varphi}` the (1, i) parts of ``P`` turn with :math:`\varphi` and its (j, k)
-    norm is fixed; likewise for :math:`R = e^{i\beta}q_0`, :math:`\beta = a - \varphi`.  ``c`` holds
-    ``(p0, p1, |p_jk|^2, q0, q1, |q_jk|^2)``.  Its derivative, for Newton's method, is in
-    :func:`curvelib.planar._compiled_stiefel.scalar_equation`.
-    """
-    p0, p1, jkp, q0, q1, jkq = c
-    cs, sn = xp.cos(phi), xp.sin(phi)
-    re, im = p0 * cs - p1 * sn, p0 * sn + p1 * cs
-    a, theta_p, _ = _branch_i(re, im, jkp, ku, xp)
-    b = a - phi
-    cb, sb = xp.cos(b), xp.sin(b)
-    req, imq = cb * q0 - sb * q1, cb * q1 + sb * q0
-    vi, theta_q, _ = _branch_i(req, imq, jkq, kv, xp)
-    return vi - a, theta_p, theta_q, a
-
-
-def _squared_length(theta_p, theta_q, a):
-    return 2 * theta_p * theta_p + 2 * theta_q * theta_q - 2 * a * a
-
-
-def _refine(c, item, lo, hi, glo, ku, kv):
-    """Roots of ``g`` in the brackets ``[lo, hi]`` of the items ``item`` (safeguarded Newton, compiled:
-    :func:`curvelib.planar._compiled_stiefel.refine_roots`)."""
-    x = np.empty(len(item))
-    refine_roots(np.stack([v[item, 0] for v in c], -1), lo, hi, glo, ku, kv, x)
-    return x
-
-
 #: Within one grid cell the squared length at a root was never found more than 1.3e-4 below the
 #: smaller of its values at the cell's ends (600 roots of random shape pairs); pruning keeps a margin
 #: of 80 times that.
 _PRUNE_MARGIN = 1e-2
-
-
-def _roots(c, ku, kv, grid, prune=False):
-    """Sign changes of ``g`` on the grid, refined: ``(item, phi, g, length^2)``; ``c`` of shape ``(K, 1)`` each.
-
-    ``prune=True`` refines, per item, first the cell whose squared length at its ends is smallest and
-    then only the cells whose smaller end value is within :data:`_PRUNE_MARGIN` of the best root.
-    """
-    # The grid avoids phi = 0, where the roots of nearby frames lie (M close to I), and closes up exactly:
-    # its last value is its first, so that a root near the seam is a sign change of one cell.
-    phis = _GRID_OFFSET + np.linspace(0.0, _TWO_PI, grid + 1)
-    g, theta_p, theta_q, a = (np.concatenate([x, x[:, :1]], 1) for x in
-                              _scalar(phis[None, :-1], c, ku, kv, quat.NUMPY))
-    with np.errstate(invalid="ignore"):
-        change = (g[:, :-1] * g[:, 1:] <= 0) & np.isfinite(g[:, :-1]) & np.isfinite(g[:, 1:])
-    item, cell = np.nonzero(change)
-    lo, hi, glo = phis[cell], phis[cell + 1], g[item, cell]
-    if prune and len(item):
-        L2 = _squared_length(theta_p, theta_q, a)
-        bound = np.minimum(L2[item, cell], L2[item, cell + 1])
-        order = np.lexsort((bound, item))
-        first = np.ones(len(item), bool)
-        first[1:] = item[order][1:] != item[order][:-1]
-        lead = order[first]                                    # the most promising cell of each item
-        x_lead = _refine(c, item[lead], lo[lead], hi[lead], glo[lead], ku, kv)
-        g_lead, tp, tq, al = _scalar(x_lead, tuple(v[item[lead], 0] for v in c), ku, kv, quat.NUMPY)
-        best = np.full(len(c[0]), np.inf)
-        best[item[lead]] = np.where(np.abs(g_lead) < 1e-9, _squared_length(tp, tq, al), np.inf)
-        others = np.ones(len(item), bool)
-        others[lead] = False
-        rest = np.flatnonzero(others & (bound - _PRUNE_MARGIN < best[item]))
-        keep = np.concatenate([lead, rest])
-        x = np.concatenate([x_lead, _refine(c, item[rest], lo[rest], hi[rest], glo[rest], ku, kv)])
-        item = item[keep]
-    else:
-        x = _refine(c, item, lo, hi, glo, ku, kv)
-    ck = tuple(v[item, 0] for v in c)
-    gx, theta_p, theta_q, a = _scalar(x, ck, ku, kv, quat.NUMPY)
-    return item, x, gx, _squared_length(theta_p, theta_q, a)
 
 
 def _velocity_of_root(P0, q0, phi, ku, kv, xp):
@@ -455,44 +381,28 @@ class ReducedLogs(_Roots):
         self.M, self.N = M, N
         K = len(M)
         T = np.concatenate([M, N], -2)                                        # (K, 4, 2)
-        t1, t2 = tuple(T[:, k, 0] for k in range(4)), tuple(T[:, k, 1] for k in range(4))
-        self.far = _far(t1, t2, quat.NUMPY)
-        P0, q0, consts = _equation(t1, t2, self.far, quat.NUMPY)
-        self.P0, self.q0 = np.stack(P0, -1), np.stack(q0, -1)
-        consts = [x[:, None] for x in consts]
-        best = np.full(K, np.inf)
-        choice = np.zeros((K, 3))                              # phi, ku, kv
-        for branches in ([(0, 0)], [(-1, 0), (0, -1), (-1, -1)]):
-            todo = np.flatnonzero(~(best < np.pi ** 2))
-            if todo.size == 0:
-                break
-            sub = [x[todo] for x in consts]
-            for ku, kv in branches:
-                item, phi, g, L2 = _roots(sub, ku, kv, grid, prune)
-                ok = np.isfinite(g) & (np.abs(g) < 1e-9) & np.isfinite(L2)
-                item, phi, L2 = todo[item[ok]], phi[ok], L2[ok]
-                order = np.lexsort((L2, item))                 # per item, the shortest root first
-                item, phi, L2 = item[order], phi[order], L2[order]
-                first = np.ones(len(item), bool)
-                first[1:] = item[1:] != item[:-1]
-                item, phi, L2 = item[first], phi[first], L2[first]
-                better = L2 < best[item]
-                best[item[better]] = L2[better]
-                choice[item[better], 0] = phi[better]
-                choice[item[better], 1], choice[item[better], 2] = ku, kv
+        best, phi = np.empty(K), np.empty(K)
+        ku, kv, self.far = np.empty(K, np.int64), np.empty(K, np.int64), np.empty(K, bool)
+        # the columns t1, t2 of every target, one after the other: the compiled scan
+        scan_roots(np.ascontiguousarray(np.swapaxes(T, 1, 2)).reshape(K, 8), grid, _GRID_OFFSET, prune, _PRUNE_MARGIN,
+                   best, phi, ku, kv, self.far)
+        if velocities:
+            t1, t2 = tuple(T[:, k, 0] for k in range(4)), tuple(T[:, k, 1] for k in range(4))
+            P0, q0, _ = _equation(t1, t2, self.far, quat.NUMPY)
+            self.P0, self.q0 = np.stack(P0, -1), np.stack(q0, -1)
         found = np.isfinite(best)
         self.a, self.u, self.v = (np.zeros(K), np.zeros((K, 3)), np.zeros((K, 3))) if velocities else (None, None, None)
-        for ku in (0, -1) if velocities else ():
-            for kv in (0, -1):
-                sel = found & (choice[:, 1] == ku) & (choice[:, 2] == kv)
+        for bu in (0, -1) if velocities else ():
+            for bv in (0, -1):
+                sel = found & (ku == bu) & (kv == bv)
                 if sel.any():
                     Ps, qs = tuple(x[sel] for x in P0), tuple(x[sel] for x in q0)
-                    u, v = _velocity_of_root(Ps, qs, choice[sel, 0], ku, kv, quat.NUMPY)
+                    u, v = _velocity_of_root(Ps, qs, phi[sel], bu, bv, quat.NUMPY)
                     self.a[sel], self.u[sel], self.v[sel] = u[0], np.stack(u, -1), np.stack(v, -1)
         length = np.sqrt(np.clip(best, 0, None))
         self.code = np.where(~found | (length >= 2 * np.pi), 2, np.where(length < np.pi, 0, 1))
         self.length = np.where(found, length, np.nan)
-        self.phi, self.ku, self.kv = choice[:, 0], choice[:, 1].astype(int), choice[:, 2].astype(int)
+        self.phi, self.ku, self.kv = phi, ku, kv
 
 
 class NearbyLogs(_Roots):
@@ -502,8 +412,9 @@ class NearbyLogs(_Roots):
     ``M`` moves by that edge's share).  Each target is solved in compiled code (``N`` from ``M``, the
     constants of the scalar equation, Newton's method from the hint:
     :func:`curvelib.planar._compiled_stiefel.nearby_roots`): a root near the hint that is shorter than pi
-    is the unique minimiser (injectivity radius pi).  Targets without one go through :func:`frame_logs`
-    (the scan).  Attributes: ``length`` (K,) (``nan`` where no geodesic was found) and those of :meth:`roots`.
+    is the unique minimiser (injectivity radius pi).  Targets without one are scanned in the same pass (the
+    pruned scan of :func:`frame_logs`).  Attributes: ``length`` (K,) (``nan`` where no geodesic was found),
+    ``scanned`` (K,) (which targets needed the scan) and those of :meth:`roots`.
     """
 
     def __init__(self, M, hint):
@@ -512,14 +423,23 @@ class NearbyLogs(_Roots):
         self.length, self.phi, self.far = np.full(K, np.nan), np.zeros(K), np.zeros(K, bool)
         phi0 = np.ascontiguousarray(hint[0], dtype=float)
         self.ku, self.kv = np.array(hint[1], dtype=np.int64), np.array(hint[2], dtype=np.int64)
+        self.scanned = np.zeros(K, bool)
         # one target after the other in compiled code (the dozen targets of a descent step)
-        nearby_roots(np.ascontiguousarray(M, dtype=float).reshape(K, 4), phi0, self.ku, self.kv, _TWO_PI / GRID,
-                     self.length, self.phi, self.far)
-        rest = np.flatnonzero(np.isnan(self.length))
-        if rest.size:
-            logs = frame_logs(M[rest])
-            self.length[rest], self.phi[rest], self.ku[rest], self.kv[rest], self.far[rest] = (
-                logs.length, logs.phi, logs.ku, logs.kv, logs.far)
+        nearby_roots(np.ascontiguousarray(M, dtype=float).reshape(K, 4), phi0, _TWO_PI / GRID, GRID, _GRID_OFFSET,
+                     _PRUNE_MARGIN, self.length, self.phi, self.ku, self.kv, self.far, self.scanned)
+
+
+def descend_flips(m, shifts, signs, dist, M, phi, ku, kv, far, tries=3):
+    r"""The single-flip descent of the sign search (:func:`curvelib.planar._compiled_stiefel.descend`), in place.
+
+    ``m`` (``(S, n, 4)``) holds each edge's share of :math:`M = Y_1^TY_2` for every shift; start ``a`` has
+    the shift ``shifts[a]``, the signs ``signs[a]`` (``(A, n)``), the distance ``dist[a]`` and the root of its
+    logarithm, ``M[a]`` (``(A, 4)``), ``phi, ku, kv, far`` (``(A,)``: float, int64, int64, bool arrays).  Each
+    step solves the ``tries`` flips that :func:`distance_gradient` ranks best from the start's root
+    (:class:`NearbyLogs`' rule: the hinted root if it is shorter than pi, else the scan).
+    """
+    descend(np.ascontiguousarray(m, dtype=float), shifts, signs, dist, M, phi, ku, kv, far, tries, _TWO_PI / GRID, GRID,
+            _GRID_OFFSET, _PRUNE_MARGIN)
 
 
 def distance_gradient(M, phi, ku, kv, far):
