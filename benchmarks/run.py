@@ -238,11 +238,16 @@ def bench_planar_distances(sizes=(64, 256), shooting=True):
         time.sleep(1.0)
         for n in sizes:
             c1, c2 = planar_pair(n)
+            h = np.random.default_rng(1).normal(size=c1.shape)
+            o1, o2 = np.vstack([c1, c1[:1]]), np.vstack([c2, c2[:1]])
+            t_metric = median_time(lambda: cl.metric(c1, h, h), repeat=5, number=200)
             t_closed = median_time(lambda: cl.distance(c1, c2), repeat=5, number=3)
             t_rot = median_time(lambda: cl.distance(c1, c2, modulo_rotations=True), repeat=5, number=10)
-            print(f"n = {n}, a second process busy on the other core: closed {1e3 * t_closed:.2f} ms "
-                  f"(x{t_closed / rows[n][1]:.2f} of idle), modulo rotations {1e3 * t_rot:.3f} ms "
-                  f"(x{t_rot / rows[n][2]:.2f})")
+            t_open = median_time(lambda: cl.distance(o1, o2, closed=False), repeat=5, number=20)
+            print(f"n = {n}, a second process busy on the other core (noisy pair, medians): metric {1e6 * t_metric:.1f} us "
+                  f"(x{t_metric / rows[n][0]:.2f} of idle), closed {1e3 * t_closed:.2f} ms (x{t_closed / rows[n][1]:.2f}), "
+                  f"modulo rotations {1e3 * t_rot:.3f} ms (x{t_rot / rows[n][2]:.2f}), open {1e3 * t_open:.3f} ms "
+                  f"(x{t_open / rows[n][3]:.2f})")
     finally:
         busy.kill()
     if shooting:
@@ -254,25 +259,25 @@ def bench_planar_distances(sizes=(64, 256), shooting=True):
         t_shot = time.perf_counter() - t0
         print(f"n = {n}: the shooting method {t_shot:.2f} s ({shot.status}), the exact closed form {1e3 * rows[n][1]:.2f} ms:"
               f" ratio {t_shot / rows[n][1]:.0f}x; distances agree to {abs(shot.distance - exact.distance) / exact.distance:.1e}")
-    # validation: the public metric against its arithmetic on validated arrays
-    from curvelib import _kernels as kern
+    # validation: the public functions against the compiled kernels they call on validated arrays
+    from curvelib import _compiled as compiled
 
     n = 64
-    c1, _ = planar_pair(n)
+    c1, c2 = planar_pair(n)
     h = np.random.default_rng(1).normal(size=c1.shape)
-
-    def arithmetic():
-        ell = kern.lengths(kern.edges(c1))
-        return float(np.einsum("ij,ij,i->", kern.edges(h), kern.edges(h), 1.0 / ell) / ell.sum())
-
+    o1, o2 = np.vstack([c1, c1[:1]]), np.vstack([c2, c2[:1]])
+    signs = np.empty(n)
     t_api = median_time(lambda: cl.metric(c1, h, h), repeat=7, number=200)
-    t_arith = median_time(arithmetic, repeat=7, number=200)
+    t_kernel = median_time(lambda: compiled.planar_metric_sums(c1, h, h, True), repeat=7, number=200)
+    t_open_api = median_time(lambda: cl.distance(o1, o2, closed=False), repeat=7, number=100)
+    t_open_kernel = median_time(lambda: compiled.open_lift_distance(o1, o2, True, False, signs), repeat=7, number=100)
     t_acc_api = median_time(lambda: cl.geodesic_acceleration(c1 - c1.mean(0), h - h.mean(0)), repeat=7, number=100)
     kernel = AccelerationKernel(2, n)
     ccm, hcm = np.ascontiguousarray((c1 - c1.mean(0)).T), np.ascontiguousarray((h - h.mean(0)).T)
     t_acc = median_time(lambda: kernel(ccm, hcm), repeat=7, number=100)
-    print(f"validation at n = {n}: metric {1e6 * t_api:.1f} us against {1e6 * t_arith:.1f} us of arithmetic on "
-          f"validated arrays; geodesic_acceleration {1e6 * t_acc_api:.1f} us against its kernel {1e6 * t_acc:.1f} us")
+    print(f"validation at n = {n}: metric {1e6 * t_api:.1f} us against its compiled kernel {1e6 * t_kernel:.1f} us; "
+          f"open distance {1e6 * t_open_api:.1f} us against its kernel {1e6 * t_open_kernel:.1f} us; "
+          f"geodesic_acceleration {1e6 * t_acc_api:.1f} us against its kernel {1e6 * t_acc:.1f} us")
 
 
 def bench_stiefel_logarithms(samples=20):
