@@ -150,7 +150,8 @@ def sweep_alignment(u, vs, all_shifts, shifts, signs, aligned, theta, Z):
     :class:`curvelib.planar.signs.Sweep` for the phases :math:`a_i = \bar u_iv_i` (symmetric, ``n`` of
     them: the edges flipped one at a time in the order of :math:`\arg(-a_i^2)`), ranked by
     :math:`\arccos^2\frac{|Z|+|Z'|}2 + \arccos^2\frac{|Z|-|Z'|}2` with :math:`Z = \sum_is_ia_i`,
-    :math:`Z' = \sum_is_iu_iv_i`; the first minimum wins.  Its principal angles are then computed
+    :math:`Z' = \sum_is_iu_iv_i`; the first minimum wins (candidates whose lower bound :math:`4 - 2|Z|` is not below the
+    best cost so far are passed over).  Its principal angles are then computed
     accurately as in :func:`curvelib.planar.grassmann.lift_angles` (chords, no ``arccos`` near 1).
     Writes ``shifts (m,)``, ``signs (m, n)``, ``aligned (m, n)`` (the signed, relabelled lift), ``theta
     (m, 2)`` and ``Z (m,)``.
@@ -187,6 +188,11 @@ def sweep_alignment(u, vs, all_shifts, shifts, signs, aligned, theta, Z):
                 i = order[c]
                 A -= 2.0 * start[i] * a[i]
                 B -= 2.0 * start[i] * b[i]
+                # arccos(x)^2 >= 2 (1 - x): the cost is at least 4 - 2|Z|, so a candidate with |Z| <= (4 - best) / 2
+                # cannot win (a margin of 1e-12 for round-off); most are dismissed without a square root
+                reach = 0.5 * (4.0 - best_cost - 1e-12)
+                if reach > 0.0 and A.real * A.real + A.imag * A.imag <= reach * reach:
+                    continue
                 cos1 = min(max(0.5 * (abs(A) + abs(B)), -1.0), 1.0)
                 cos2 = min(max(0.5 * (abs(A) - abs(B)), -1.0), 1.0)
                 cost = math.acos(cos1) ** 2 + math.acos(cos2) ** 2

@@ -34,6 +34,7 @@ Which optimum is proven:
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -485,17 +486,19 @@ def _closed(c1, c2, scale_invariant, modulo_rotations, modulo_scaling, modulo_st
             edges):
     n = len(c1)
     (u1, L1), (u2, L2) = (unit_lift(e, L) for e, L in edges)
-    r1, r2 = float(np.sqrt(2 * L1)), float(np.sqrt(2 * L2))                     # r^2 = 2 length
-    rotation, frames = np.eye(2), None
+    r1, r2 = math.sqrt(2 * L1), math.sqrt(2 * L2)                                 # r^2 = 2 length
+    frames = None
     if modulo_rotations:
         shifts, signs_, aligned, theta, Z = align_lifts(u1, u2[None], modulo_starting_point=modulo_starting_point,
                                                        search=search)
         shift, signs, u2s = int(shifts[0]), signs_[0], aligned[0]
-        frame_dist = float(np.sqrt(theta[0, 0] ** 2 + theta[0, 1] ** 2))
+        frame_dist = math.hypot(*theta[0].tolist())
         # Y(1) = Y2s R(arg Z): the lift times exp(i gamma) with R(arg Z) = R(-gamma), the curve turned by 2 gamma
-        rotation = rotation_matrix(-2.0 * float(np.angle(Z[0])))
+        z = complex(Z[0])
+        rotation = rotation_matrix(-2.0 * math.atan2(z.imag, z.real))
         status, message = "converged", "closed form on the oriented Grassmannian"
     else:
+        rotation = np.eye(2)
         Y1, Y2 = frame_of_unit_lift(u1), frame_of_unit_lift(u2)
         rolled = Y2[_cyclic(n)] if modulo_starting_point else Y2[None]            # (shift k, row i) = Y2[i + k]
         m = edge_products(Y1[None], rolled)                                      # (S, n, 4)
@@ -511,9 +514,9 @@ def _closed(c1, c2, scale_invariant, modulo_rotations, modulo_scaling, modulo_st
         message = f"closed form on the Stiefel manifold ({log.message})" if log.success else log.message
     scale = (r1 / r2) ** 2 if modulo_scaling else 1.0
     r2_eff = r1 if modulo_scaling else r2
-    alpha = frame_dist / np.sqrt(2.0)
+    alpha = frame_dist / math.sqrt(2.0)
     if scale_invariant:
-        log_ratio = float(np.log(r2_eff / r1))
+        log_ratio = math.log(r2_eff / r1)
         dist = float(np.sqrt(4 * log_ratio**2 + 4 * alpha**2))
         radial, tangential = log_ratio, 1.0
     else:
