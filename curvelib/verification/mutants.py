@@ -416,6 +416,33 @@ def _run_one(mutant: Mutant, ledger_path: Path, expected: dict, test_ids: list, 
         return mutant.name, killed_rows, failing, None
 
 
+def compile_kernels():
+    """Call every compiled (numba) kernel of the package once, with the argument types of the library's calls.
+
+    numba caches each compiled kernel in the package's ``__pycache__``; :func:`apply_mutant` copies that
+    cache, so the mutants' processes load the kernels (a fraction of a second) instead of compiling them
+    (seconds each), except those of the mutated file.
+    """
+    import numpy as np
+
+    import curvelib as cl
+    from curvelib.planar import stiefel
+
+    theta = 2 * np.pi * np.arange(16) / 16
+    c1 = np.stack([np.cos(theta), 0.6 * np.sin(theta) + 0.1 * np.cos(3 * theta)], 1)
+    c2 = np.stack([1.2 * np.cos(theta) + 0.1 * np.sin(2 * theta), 0.8 * np.sin(theta)], 1)
+    for closed in (True, False):
+        cl.metric(c1, c2, c2, closed=closed)
+    cl.distance(c1, c2)                                             # 16 edges: the sweep, the descent, the scan
+    cl.distance(c1, c2, modulo_rotations=True, modulo_starting_point=True)
+    cl.distance(c1, c2, closed=False)
+    cl.planar.planar_distance(c1, c2, closed=False)
+    Y1, Y2 = (np.linalg.qr(c)[0] for c in (c1, c2))
+    logs = stiefel.frame_logs((Y1.T @ Y2)[None])
+    stiefel.stiefel_log(Y1, Y2, hint=(logs.phi[0], logs.ku[0], logs.kv[0]))
+    logs.gradient()
+
+
 def run_mutants(ledger, ledger_path, *, tests=True, workers=2, mutants=None, coverage=None) -> KillMatrix:
     """Run every mutant against the ledger (and the tests it cites); returns the kill matrix.
 
@@ -427,6 +454,7 @@ def run_mutants(ledger, ledger_path, *, tests=True, workers=2, mutants=None, cov
     repo = Path(ledger_path).resolve().parents[1]
     expected = {e.key: e.expect for e in ledger.entries}
     test_ids = sorted({t for e in ledger.entries for t in e.tests}) if tests else []
+    compile_kernels()
     matrix = KillMatrix(rows=[e.key for e in ledger.entries])
     chosen = MUTANTS if mutants is None else [m for m in MUTANTS if m.name in mutants]
     every_row = [e.key for e in ledger.entries]
