@@ -265,6 +265,20 @@ def _consider(x, p0, p1, jkp, q0, q1, jkq, ku, kv, best):
 
 
 @_jit
+def _changes(gs, j):
+    """Whether the scalar equation changes sign (finitely) across grid cell ``j``."""
+    return gs[j] * gs[j + 1] <= 0 and math.isfinite(gs[j]) and math.isfinite(gs[j + 1])
+
+
+@_jit
+def _cell_root(j, offset, step, gs, p0, p1, jkp, q0, q1, jkq, ku, kv):
+    """The root in grid cell ``j`` (``gs`` the grid values): safeguarded Newton in ``[offset + j step, offset + (j + 1) step]``."""
+    hi = offset + (j + 1) * step
+    ghi = scalar_equation(hi, p0, p1, jkp, q0, q1, jkq, ku, kv)[0]
+    return _bracketed(offset + j * step, hi, gs[j], ghi, p0, p1, jkp, q0, q1, jkq, ku, kv)
+
+
+@_jit
 def _scan(a0, a1, a2, a3, b0, b1, b2, b3, grid, offset, prune, margin, gs, ls):
     """``(L2, phi, ku, kv, far)`` of :func:`scan_roots` for one target (columns ``a``, ``b``); ``gs, ls`` are work arrays."""
     step = _TWO_PI / grid
@@ -282,7 +296,7 @@ def _scan(a0, a1, a2, a3, b0, b1, b2, b3, grid, offset, prune, margin, gs, ls):
         lead, lead_bound = -1, math.inf
         if prune:                                                # the most promising cell first
             for j in range(grid):
-                if gs[j] * gs[j + 1] <= 0 and math.isfinite(gs[j]) and math.isfinite(gs[j + 1]):
+                if _changes(gs, j):
                     bound = min(ls[j], ls[j + 1])
                     if bound < lead_bound:
                         lead, lead_bound = j, bound
@@ -290,20 +304,16 @@ def _scan(a0, a1, a2, a3, b0, b1, b2, b3, grid, offset, prune, margin, gs, ls):
                 continue
         cutoff = math.inf
         if prune:
-            lo, hi = offset + lead * step, offset + (lead + 1) * step
-            ghi = scalar_equation(hi, p0, p1, jkp, q0, q1, jkq, bu, bv)[0]
-            x = _bracketed(lo, hi, gs[lead], ghi, p0, p1, jkp, q0, q1, jkq, bu, bv)
+            x = _cell_root(lead, offset, step, gs, p0, p1, jkp, q0, q1, jkq, bu, bv)
             g, _, L2x = scalar_equation(x, p0, p1, jkp, q0, q1, jkq, bu, bv)
             cutoff = L2x + margin if abs(g) < 1e-9 else math.inf
             best = _consider(x, p0, p1, jkp, q0, q1, jkq, bu, bv, best)
         for j in range(grid):
-            if j == lead or not (gs[j] * gs[j + 1] <= 0 and math.isfinite(gs[j]) and math.isfinite(gs[j + 1])):
+            if j == lead or not _changes(gs, j):
                 continue
             if prune and not min(ls[j], ls[j + 1]) < cutoff:
                 continue
-            lo, hi = offset + j * step, offset + (j + 1) * step
-            ghi = scalar_equation(hi, p0, p1, jkp, q0, q1, jkq, bu, bv)[0]
-            x = _bracketed(lo, hi, gs[j], ghi, p0, p1, jkp, q0, q1, jkq, bu, bv)
+            x = _cell_root(j, offset, step, gs, p0, p1, jkp, q0, q1, jkq, bu, bv)
             best = _consider(x, p0, p1, jkp, q0, q1, jkq, bu, bv, best)
     return best[0], best[1], best[2], best[3], f
 
