@@ -166,14 +166,25 @@ def test_the_compiled_kernels_are_their_references(rng):
         assert cm.column_value(C, moved) >= max(values) - 1e-14
     # the dynamic programme on the columns against every path of its grid (2 points per edge, 4 edges, open)
     A4, B4 = ref.lifts_of(open_polygon(rng, 4), False), ref.lifts_of(open_polygon(rng, 5), False)
-    _, C4 = mt._weights(A4, B4, 0.0)
-    E, P = np.empty((4, 9)), np.empty((4, 9), np.int64)
-    best = cm.match_columns(C4, 2, 0, 4, E, P)
+    W4, C4 = mt._weights(A4, B4, 0.0)
     import itertools
     every = max(cm.column_value(C4, np.array([0.0, *inner, 4.0]))
                 for inner in itertools.combinations_with_replacement(np.arange(9) / 2, 2))
-    assert best == pytest.approx(every, rel=1e-14)
-    assert cm.column_value(C4, cm.trace_columns(P, 2, 0)) == pytest.approx(best, rel=1e-14)
+    assert ref.grid_columns_match(W4, 2, 0)[0] == pytest.approx(every, rel=1e-14)
+    assert mt._grid_search(C4, 0, 2) == pytest.approx(ref.grid_columns_match(W4, 2, 0)[1], abs=0)
+    # the divide and conquer of one programme, and over the starts, against the plain programme from every start
+    for r in (2, 3):
+        W, C = mt._weights(A, B, rng.uniform(0, np.pi))
+        M = r * len(B)
+        plain = [ref.grid_columns_match(W, r, s) for s in range(M)]
+        full = mt._grid_search(C, 5, r)
+        assert cm.column_value(C, full) == pytest.approx(plain[5][0], rel=1e-13)
+        values, paths = cm.screen_starts(C, r, 0, M - 1, M, np.zeros(len(A) + 1, np.int64), M)
+        assert values == pytest.approx([p[0] for p in plain], rel=1e-13)
+        assert [cm.column_value(C, p / r) for p in paths[:M]] == pytest.approx(values, rel=1e-13)
+        # a run of starts: the same values (its first path within a band wide enough)
+        values, _ = cm.screen_starts(C, r, 3, 9, M, paths[3] - 1, 4)
+        assert values == pytest.approx([p[0] for p in plain[3:10]], rel=1e-13)
 
 
 def test_the_registered_pair_is_the_matched_curves(rng):

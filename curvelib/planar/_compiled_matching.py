@@ -8,8 +8,8 @@ lies in the cell of edges ``(i, j)`` and advances by ``dx`` and ``dy`` there, th
 reparametrization, :mod:`curvelib.planar.matching`).  The best path that crosses the line ``x = i`` at
 ``y_i`` for each ``i`` crosses column ``i`` with :math:`dx_j \propto W_{ij}^2dy_j` (Cauchy-Schwarz), worth
 :math:`\sqrt{Q_i(y_{i+1}) - Q_i(y_i)}` with :math:`Q_i(y) = \int_0^yW_{i\lfloor t\rfloor}^2dt`; so the matching is a
-chain of ``k1 + 1`` numbers: :func:`match_columns` maximises over them on a grid (dynamic programming),
-:func:`polish_columns` moves each to its exact best place between its neighbours, past corners too.
+chain of ``k1 + 1`` numbers: :func:`band_columns` maximises over them on a grid (dynamic programming;
+:func:`screen_starts` from every start), :func:`polish_columns` moves each to its exact best place between its neighbours, past corners too.
 
 Each kernel has a reference computed by other means in :mod:`curvelib.verification.matching_reference`
 (the tests compare them).
@@ -24,8 +24,8 @@ import numpy as np
 
 from .._compiled import _argsort
 
-__all__ = ["cell_weights", "path_pieces", "best_angle", "path_value", "column_sums", "column_value",
-           "match_columns", "trace_columns", "polish_columns", "column_path"]
+__all__ = ["cell_weights", "path_pieces", "best_angle", "path_value", "straight_angles", "column_sums", "column_value",
+           "band_columns", "band_path", "screen_starts", "polish_columns", "column_path"]
 
 _jit = numba.njit(cache=True, error_model="numpy", nogil=True)
 
@@ -128,6 +128,20 @@ def path_value(A, B, x, y, rotations):
 
 
 @_jit
+def straight_angles(A, B, r):
+    r"""The best angle (:func:`path_value`) of the straight path from ``(0, s / r)`` to ``(k1, s / r + k2)`` for every
+    start ``0 <= s < r k2`` (``(r k2,)``)."""
+    k1, k2 = A.shape[0], B.shape[0]
+    out = np.empty(r * k2)
+    x = np.array([0.0, float(k1)])
+    y = np.empty(2)
+    for s in range(r * k2):
+        y[0], y[1] = s / r, s / r + k2
+        out[s] = path_value(A, B, x, y, True)[1]
+    return out
+
+
+@_jit
 def column_sums(W, C):
     r"""``C[i, j] = \sum_{l < j}W_{il}^2`` (``(k1, k2 + 1)``) for the cell weights ``W`` (``(k1, k2)``): the column
     sums whose differences are the values of the columns (:func:`column_value`)."""
@@ -158,44 +172,129 @@ def column_value(C, y):
 
 
 @_jit
-def match_columns(C, r, t0, span, E, P):
-    r"""The best path from ``(0, t0 / r)`` to ``(k1, t0 / r + k2)`` that crosses each line ``x = i`` at a point of the grid
-    of spacing ``1/r``, each column crossed by at most ``span`` edges of the second polygon: fills ``E``
-    (``(k1 + 1, r k2 + 1)``, the best value to each point, ``-inf`` where none) and ``P`` (its predecessor on the line
-    before), returns the best value (:func:`column_value` of the path)."""
-    k1 = C.shape[0]
-    M2 = E.shape[1] - 1
-    E[:, :] = -np.inf
-    E[0, 0] = 0.0
-    row = np.empty(M2 + 1)
-    reach = span * r
-    for i in range(k1):
-        for b in range(M2 + 1):
-            row[b] = _q(C, i, (t0 + b) / r)
-        for b in range(M2 + 1):
-            before = E[i, b]
-            if before == -np.inf:
-                continue
-            for b2 in range(b, min(b + reach, M2) + 1):
-                value = before + math.sqrt(max(row[b2] - row[b], 0.0))
-                if value > E[i + 1, b2]:
-                    E[i + 1, b2] = value
-                    P[i + 1, b2] = b
-    return E[k1, M2]
+def _band_step(C, i, r, lo_a, hi_a, lo_b, hi_b, E, P, row, stack):
+    r"""One column of :func:`band_columns`: ``E[i + 1, b2] = max_b E[i, b] + sqrt(Q_i(b2 / r) - Q_i(b / r))`` over
+    ``lo_a <= b <= min(hi_a, b2)`` for every ``b2`` in ``[lo_b, hi_b]`` (``lo_a <= lo_b``), ``P`` the leftmost best ``b``.
+
+    The term is :math:`f(R(b_2) - R(b))` with :math:`R` increasing and :math:`f = \sqrt{\cdot}` concave, so it has
+    the quadrangle property :math:`w(b, b_2) + w(b', b_2') \ge w(b, b_2') + w(b', b_2)` for :math:`b < b'`,
+    :math:`b_2 < b_2'` (the two middle differences against the two extreme ones, of equal sum); adding ``E[i, b]`` keeps
+    it, so the leftmost best ``b`` does not decrease with ``b2``: divide and conquer over ``b2``, each middle ``b2``
+    scanned only between the best ``b`` of its neighbours, ``O(w log w)`` for a band ``w`` wide instead of ``w^2``."""
+    for b in range(lo_a, hi_b + 1):
+        row[b] = _q(C, i, b / r)
+    top = 0
+    stack[0, 0], stack[0, 1], stack[0, 2], stack[0, 3] = lo_b, hi_b, lo_a, hi_a
+    top = 1
+    while top:
+        top -= 1
+        left, right, first, last = stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3]
+        mid = (left + right) // 2
+        best, where = -np.inf, first
+        for b in range(first, min(last, mid) + 1):
+            value = E[i, b] + math.sqrt(max(row[mid] - row[b], 0.0))
+            if value > best:
+                best, where = value, b
+        E[i + 1, mid] = best
+        P[i + 1, mid] = where
+        if left < mid:
+            stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3] = left, mid - 1, first, where
+            top += 1
+        if mid < right:
+            stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3] = mid + 1, right, where, last
+            top += 1
 
 
 @_jit
-def trace_columns(P, r, t0):
-    """The crossings ``y`` (``(k1 + 1,)``) of the lines ``x = i`` by the best path of :func:`match_columns`."""
+def band_columns(C, r, lo, hi, E, P):
+    r"""The best path whose crossing of the line ``x = i`` is a point ``b / r`` of the grid of spacing ``1 / r`` with
+    ``lo[i] <= b <= hi[i]`` (``(k1 + 1,)`` each, non-decreasing, ``lo[i] <= hi[i]``; the start ``lo[0] = hi[0]``, the end
+    ``lo[k1] = hi[k1]``; ``b`` an absolute grid index, ``y = b / r`` may run past ``k2``): fills ``E`` and ``P``
+    (``(k1 + 1, m)``, ``m > hi[k1]``: the best value to each point of the band, its predecessor on the line before),
+    returns the best value (:func:`column_value` of the path).  The values are those of the plain programme over every
+    pair of grid points (the tests compare them); each column by :func:`_band_step`."""
+    k1 = C.shape[0]
+    row = np.empty(E.shape[1])
+    stack = np.empty((2 * E.shape[1] + 8, 4), np.int64)
+    E[0, lo[0]] = 0.0
+    for i in range(k1):
+        _band_step(C, i, r, lo[i], hi[i], max(lo[i + 1], lo[i]), hi[i + 1], E, P, row, stack)
+    return E[k1, lo[k1]]
+
+
+@_jit
+def band_path(P, lo, r):
+    """The crossings ``y`` (``(k1 + 1,)``, grid indices over ``r``) of the best path of :func:`band_columns`, traced from
+    its end ``lo[k1]``; ``out`` the same as grid indices."""
     k1 = P.shape[0] - 1
-    M2 = P.shape[1] - 1
-    y = np.empty(k1 + 1)
-    b = M2
+    b = lo[k1]
+    out = np.empty(k1 + 1, np.int64)
     for i in range(k1, -1, -1):
-        y[i] = (t0 + b) / r
+        out[i] = b
         if i:
             b = P[i, b]
-    return y
+    return out
+
+
+@_jit
+def screen_starts(C, r, first, last, turn, near, width):
+    r"""The value of the best grid path (:func:`band_columns`, ``r`` points per edge) from every start ``s / r``,
+    ``first <= s <= last`` (``0 <= last - first < turn``), to ``(s + turn) / r`` (closed curves, ``turn = r k2`` grid
+    points round the second polygon): ``(values, crossings)``, ``(last - first + 1,)`` and ``(last - first + 1, k1 + 1)``,
+    the crossings as grid indices.
+
+    Best paths from two starts need not cross: if they do, the pointwise lower and upper of the two are paths from
+    the same starts worth as much together (the quadrangle property of :func:`_band_step`, column by column), so the
+    lower is best for the lower start and the upper for the upper one.  So the path from a start between two others
+    is sought in the band between theirs (Maes' divide and conquer over the starts of a cyclic matching: the bands
+    of one level tile the band of the two outer starts), about ``log2(last - first)`` programmes on that band.  The
+    outer paths: the first within ``width`` grid points of the path ``near`` (``(k1 + 1,)``; ``width >= turn`` for
+    no limit), the last between the first and the first shifted by ``last - first + 2 width`` (at most a turn), the
+    only places where the values may fall short of the plain programme's (a heuristic that the caller chooses).
+    """
+    k1 = C.shape[0]
+    M = turn
+    count = last - first + 1
+    E = np.empty((k1 + 1, last + M + 1))
+    P = np.zeros((k1 + 1, last + M + 1), np.int64)
+    paths = np.empty((count, k1 + 1), np.int64)
+    values = np.empty(count)
+    lo = np.empty(k1 + 1, np.int64)
+    hi = np.empty(k1 + 1, np.int64)
+    for i in range(k1 + 1):
+        lo[i] = min(max(near[i] - width, first), first + M)
+        hi[i] = max(min(near[i] + width, first + M), first)
+    lo[0], hi[0], lo[k1], hi[k1] = first, first, first + M, first + M
+    values[0] = band_columns(C, r, lo, hi, E, P)
+    paths[0] = band_path(P, lo, r)
+    if count == 1:
+        return values, paths
+    for i in range(k1 + 1):                                    # the last: between the first path and its shift
+        lo[i] = max(paths[0, i], last)
+        hi[i] = min(paths[0, i] + min(M, last - first + 2 * width), last + M)
+    lo[0], hi[0], lo[k1], hi[k1] = last, last, last + M, last + M
+    values[count - 1] = band_columns(C, r, lo, hi, E, P)
+    paths[count - 1] = band_path(P, lo, r)
+    stack = np.empty((count + 2, 2), np.int64)
+    stack[0, 0], stack[0, 1] = 0, count - 1
+    top = 1
+    while top:
+        top -= 1
+        below, above = stack[top, 0], stack[top, 1]
+        if above - below < 2:
+            continue
+        k = (below + above) // 2
+        s = first + k
+        for i in range(k1 + 1):
+            lo[i] = max(paths[below, i], s)
+            hi[i] = min(paths[above, i], s + M)
+        lo[0], hi[0], lo[k1], hi[k1] = s, s, s + M, s + M
+        values[k] = band_columns(C, r, lo, hi, E, P)
+        paths[k] = band_path(P, lo, r)
+        stack[top, 0], stack[top, 1] = below, k
+        stack[top + 1, 0], stack[top + 1, 1] = k, above
+        top += 2
+    return values, paths
 
 
 @_jit
@@ -207,13 +306,15 @@ def _best_crossing(C, i, y_before, y_after, prev, low):
     qb = _q(C, prev, y_before)
     qa = _q(C, i, y_after)
     u = low
+    qpu, qiu = _q(C, prev, u), _q(C, i, u)                  # Q_prev and Q_i at u, carried from piece to piece
     while True:
         v = min(math.floor(u) + 1.0, y_after)
-        A = max(_q(C, prev, u) - qb, 0.0)
-        B = max(qa - _q(C, i, u), 0.0)
-        p = max(_q(C, prev, v) - _q(C, prev, u), 0.0) / (v - u) if v > u else 0.0
-        q = max(_q(C, i, v) - _q(C, i, u), 0.0) / (v - u) if v > u else 0.0
+        qpv, qiv = _q(C, prev, v), _q(C, i, v)
+        A = max(qpu - qb, 0.0)
+        B = max(qa - qiu, 0.0)
         length = v - u
+        p = max(qpv - qpu, 0.0) / length if length > 0.0 else 0.0
+        q = max(qiv - qiu, 0.0) / length if length > 0.0 else 0.0
         if p > 0.0 and q > 0.0:
             t = (p * p * B - q * q * A) / (p * q * (p + q))
             t = min(max(t, 0.0), length)
@@ -226,7 +327,7 @@ def _best_crossing(C, i, y_before, y_after, prev, low):
             best, best_y = value, u + t
         if v >= y_after:
             break
-        u = v
+        u, qpu, qiu = v, qpv, qiv
     return best_y
 
 

@@ -25,22 +25,30 @@ that crosses the line ``x = i`` (vertex ``i`` of the first polygon) at ``y_i`` c
 
 .. math::  F = \sum_i\sqrt{Q_i(y_{i+1}) - Q_i(y_i)},\qquad Q_i(y) = \int_0^yW_{i\lfloor t\rfloor}^2\,dt,
 
-a function of ``k1 + 1`` numbers, concave between the corners (where a ``y_i`` is an integer).  So:
+a function of ``k1 + 1`` numbers, concave between the corners (where a ``y_i`` is an integer).  Its terms have the
+quadrangle property (:func:`curvelib.planar._compiled_matching.band_columns`), so the best grid paths from two
+starts need not cross, and the best choice on one line moves up with the point on the next.  So:
 
-1. closed curves: every start on a grid of :data:`SCREEN_POINTS` points per edge of the second polygon is tried on
-   the polygons through every few vertices (at most :data:`COARSE_EDGES` edges), each at the best angle of the
-   straight path from it, by steps 2 and a short step 3 (:data:`SCREEN_SWEEPS` sweeps); the best :data:`SEEDS`
-   distinct starts are followed;
-2. dynamic programming over the ``y_i`` on a grid of :func:`grid_points` points per edge of the second polygon;
-3. coordinate ascent on the ``y_i``, each moved to its exact best place between its neighbours (past corners too,
+1. closed curves, screening: the best grid path (:data:`SCREEN_POINTS` points per edge of the second polygon) from
+   *every* start on that grid, on the polygons through every few vertices (at most :data:`COARSE_EDGES` edges), by
+   Maes' divide and conquer over the starts (:func:`curvelib.planar._compiled_matching.screen_starts`); modulo
+   rotations the starts are split into runs by the best angle of the straight path from them (it turns once through
+   :math:`[0, \pi)` as the start goes round), each run screened at the middle of its bin
+   (:data:`SCREEN_ANGLES` bins) and its first path sought near the last path of the run before
+   (:data:`SCREEN_BAND`);
+2. the best :data:`SCREEN_KEEP` distinct starts polished by a short step 4 (:data:`SCREEN_SWEEPS` sweeps) and the best
+   :data:`SEEDS` of them followed;
+3. dynamic programming over the ``y_i`` on a grid of :func:`grid_points` points per edge of the second polygon;
+4. coordinate ascent on the ``y_i``, each moved to its exact best place between its neighbours (past corners too,
    so the cells of the path change; closed curves: the start moves as well), alternating with the best angle of the
-   path (exact, :func:`curvelib.planar._compiled_matching.best_angle`) until neither improves; steps 2 and 3 again
+   path (exact, :func:`curvelib.planar._compiled_matching.best_angle`) until neither improves; steps 3 and 4 again
    at the angle found (:data:`GRID_ROUNDS` in all);
-4. closed curves: steps 2 and 3 again from where the path crosses the first polygon's vertex ``k1 / 2``
-   (:data:`RECUTS`), so that a start found on the coarse polygons can move by more than a cell.
+5. all of it from the other side as well (the second polygon matched to the first, the path read backwards): the
+   two searches put their grids on different polygons and find different paths (how often the second side finds
+   the better one: ``make bench``).
 
-The grid of step 2 loses a fixed share of :math:`1 - F` however fine the polygons (its crossings are off the best
-ones by a share of an edge); step 3 removes that loss, so two samplings of one curve come out at a distance that
+The grid of step 3 loses a fixed share of :math:`1 - F` however fine the polygons (its crossings are off the best
+ones by a share of an edge); step 4 removes that loss, so two samplings of one curve come out at a distance that
 falls with the edges.  What is certified: every value is that of a genuine reparametrization (a piecewise linear
 one), so the distance to the registered polygon (:func:`registered_pair`, computed exactly by the closed forms) is
 an upper bound of the distance in shape space.  What is not: that the ascent reaches the best path (it stops at a
@@ -58,37 +66,44 @@ import numpy as np
 from .._compiled import pair_edges
 from .._pairs import PolygonPair
 from ._compiled_matching import (
+    band_columns,
+    band_path,
     cell_weights,
     column_path,
     column_sums,
-    match_columns,
     path_pieces,
     polish_columns,
-    trace_columns,
+    screen_starts,
+    straight_angles,
 )
 from ._compiled_matching import path_value as compiled_path_value
 
-__all__ = ["Matching", "unit_lift", "grid_points", "span_bound", "match", "candidates", "path_value", "registered_pair", "SEEDS",
-           "ROUNDS", "GRID_ROUNDS", "COARSE_EDGES", "SCREEN_POINTS", "SCREEN_SWEEPS", "RECUTS", "SWEEPS"]
+__all__ = ["Matching", "unit_lift", "grid_points", "match", "candidates", "path_value", "registered_pair", "SEEDS",
+           "ROUNDS", "GRID_ROUNDS", "COARSE_EDGES", "SCREEN_POINTS", "SCREEN_ANGLES", "SCREEN_BAND", "SCREEN_KEEP",
+           "SCREEN_SWEEPS", "SWEEPS", "POLISH_TOL"]
 
-#: Starts (closed curves) followed through the whole search.
-SEEDS = 3
-#: Rounds of the ascent alternating with the angle (step 3 of the module docstring).
+#: Starts (closed curves) followed through the whole search, from each side.
+SEEDS = 2
+#: Rounds of the ascent alternating with the angle (step 4 of the module docstring).
 ROUNDS = 4
-#: Rounds of steps 2 and 3, each at the angle the last one found.
-GRID_ROUNDS = 2
-#: Edges of the polygons on which every start is tried (closed curves), at most.
-COARSE_EDGES = 64
+#: Rounds of steps 3 and 4, each at the angle the last one found.
+GRID_ROUNDS = 1
+#: Edges of the polygons on which every start is screened (closed curves), at most.
+COARSE_EDGES = 128
 #: Points per edge in the screening of the starts.
 SCREEN_POINTS = 2
-#: Sweeps of the ascent after each start's dynamic programme in the screening.
-SCREEN_SWEEPS = 30
-#: Where step 4 starts again (closed curves): at the first polygon's vertex ``int(share * k1)`` for each share.
-RECUTS = (0.5,)
-
-
+#: Runs of starts by the angle of their straight path (rotations): the angles' bins in ``[0, pi)``.
+SCREEN_ANGLES = 16
+#: The first path of a run is sought within this share of a turn of the last path of the run before.
+SCREEN_BAND = 0.125
+#: Starts kept from the screening and polished before the best :data:`SEEDS` are chosen.
+SCREEN_KEEP = 6
+#: Sweeps of the ascent on each kept start.
+SCREEN_SWEEPS = 15
 #: Sweeps of the coordinate ascent, at most.
 SWEEPS = 20000
+#: The ascent stops when a sweep raises the value by at most this share of it.
+POLISH_TOL = 1e-10
 
 
 def grid_points(k1: int, k2: int) -> int:
@@ -101,9 +116,9 @@ def grid_points(k1: int, k2: int) -> int:
 class Matching(NamedTuple):
     r"""A matching of two polygons: corresponding points ``(x[k], y[k])`` joined by straight pieces.
 
-    ``x`` (``(K + 1,)``) runs from 0 to ``k1`` along the first polygon's edges (edge ``i`` is ``i <= x <= i + 1``),
-    ``y`` from ``y[0]`` to ``y[0] + k2`` along the second's (edge ``j`` at ``j <= y mod k2 <= j + 1``; ``y[0] = 0``
-    for open curves), both strictly increasing; ``angle`` is :math:`\alpha` (the second curve turned by
+    ``x`` (``(K + 1,)``) runs from ``x[0]`` to ``x[0] + k1`` along the first polygon's edges (edge ``i`` at
+    ``i <= x mod k1 <= i + 1``), ``y`` from ``y[0]`` to ``y[0] + k2`` along the second's (edge ``j`` at
+    ``j <= y mod k2 <= j + 1``; ``x[0] = y[0] = 0`` for open curves), both strictly increasing; ``angle`` is :math:`\alpha` (the second curve turned by
     :math:`2\alpha`, 0 without rotations), ``value`` the path's :math:`F_\alpha`, ``reversed`` whether the second
     polygon was traced backwards first (its vertex ``j`` is then vertex ``n - 1 - j`` of the given one, closed, or
     ``n - 1 - j``, open).
@@ -129,16 +144,6 @@ def path_value(A, B, x, y, rotations):
     return float(value), float(angle)
 
 
-def span_bound(A, B) -> int:
-    """The most edges of the second polygon that one column (an edge of the first) may cross in the dynamic programme:
-    three times the most that the arc-length matching puts against one edge, and 2 more (at most ``k2``)."""
-    a, b = np.abs(A) ** 2, np.abs(B) ** 2
-    ends = np.concatenate([[0.0], np.cumsum(np.concatenate([b, b]))])           # the second's shares, twice round
-    starts = ends[:len(b)]
-    crossed = np.searchsorted(ends, starts + a.max(), side="left") - np.arange(len(b))
-    return int(min(3 * crossed.max() + 2, len(b)))
-
-
 def _weights(A, B, angle):
     """The cell weights ``W`` (``(k1, k2)``) at ``angle`` and their column sums ``C`` (``(k1, k2 + 1)``)."""
     W = np.empty((len(A), len(B)))
@@ -148,15 +153,18 @@ def _weights(A, B, angle):
     return W, C
 
 
-def _grid_search(C, start, r, span):
+def _grid_search(C, start, r):
     """Step 2 of the module docstring: the crossings ``y`` (``(k1 + 1,)``) of the best path through the grid of ``r``
-    points per edge from ``y = start / r`` (0 for open curves) to ``start / r + k2``, or None."""
+    points per edge from ``y = start / r`` (0 for open curves) to ``start / r + k2``
+    (:func:`curvelib.planar._compiled_matching.band_columns`, the band the whole rectangle)."""
     k1, k2 = C.shape[0], C.shape[1] - 1
-    E = np.empty((k1 + 1, r * k2 + 1))
+    lo = np.full(k1 + 1, start, np.int64)
+    hi = np.full(k1 + 1, start + r * k2, np.int64)
+    lo[k1], hi[0] = start + r * k2, start
+    E = np.empty((k1 + 1, start + r * k2 + 1))
     P = np.empty(E.shape, np.int64)
-    if not np.isfinite(match_columns(C, r, start, span, E, P)):
-        return None
-    return trace_columns(P, r, start)
+    band_columns(C, r, lo, hi, E, P)
+    return band_path(P, lo, r) / r
 
 
 def _matching(A, B, W, y, rotations) -> Matching:
@@ -167,8 +175,8 @@ def _matching(A, B, W, y, rotations) -> Matching:
     corner = np.round(y)
     y = np.where(np.abs(y - corner) < 1e-11, corner, y)
     gap = 1e-9
-    for i in range(k1):
-        y[i + 1] = max(y[i + 1], y[i] + gap)
+    steps = gap * np.arange(k1 + 1)
+    y = np.maximum.accumulate(y - steps) + steps                 # y[i + 1] >= y[i] + gap, each raised the least
     if y[k1] > y[0] + k2:                                        # the gaps pushed the end: take them off the top
         y = np.minimum(y, y[0] + k2 - gap * (k1 - np.arange(k1 + 1)))
         y[k1] = y[0] + k2
@@ -182,7 +190,7 @@ def _polish(C, y, closed):
     """The coordinate ascent of step 3 (:func:`curvelib.planar._compiled_matching.polish_columns`) on a copy of ``y``,
     over-relaxed (the chain of crossings converges in about ``k1`` sweeps instead of ``k1^2``) until that overshoots."""
     y = y.copy()
-    polish_columns(C, y, closed, SWEEPS, 1e-13, float(np.clip(2 - 12 / len(C), 1.5, 1.95)))
+    polish_columns(C, y, closed, SWEEPS, POLISH_TOL, float(np.clip(2 - 12 / len(C), 1.5, 1.95)))
     return y
 
 
@@ -216,11 +224,9 @@ def _ascend(A, B, y, angle, closed, rotations) -> Matching:
 def _follow(A, B, start, angle, closed, rotations) -> Matching:
     """Steps 2 and 3 of the module docstring from ``y = start / r``, alternating with the angle: the best matching."""
     r = grid_points(len(A), len(B))
-    span = span_bound(A, B)
 
     def step(angle):
-        y = _grid_search(_weights(A, B, angle)[1], start, r, span)
-        return None if y is None else _ascend(A, B, y, angle, closed, rotations)
+        return _ascend(A, B, _grid_search(_weights(A, B, angle)[1], start, r), angle, closed, rotations)
 
     return _alternate(step, angle, rotations, GRID_ROUNDS)
 
@@ -237,33 +243,58 @@ def _coarse(A, edges):
 
 
 def _starts(A, B, rotations):
-    """Step 1 of the module docstring: the best :data:`SEEDS` starts on the second polygon (closed curves), each as an
-    edge coordinate of the second polygon with its angle, from the search on the coarse polygons."""
+    """Steps 1 and 2 of the module docstring: the best :data:`SEEDS` starts on the second polygon (closed curves), each
+    as an edge coordinate of the second polygon with its angle, from the screening on the coarse polygons."""
     Ac, _ = _coarse(A, COARSE_EDGES)
     Bc, vertices = _coarse(B, COARSE_EDGES)
     r = SCREEN_POINTS
-    span = span_bound(Ac, Bc)
     ends = np.append(vertices, len(B)).astype(float)
-    straight_x = np.array([0.0, len(Ac)])
-    scored = []
-    for start in range(len(Bc) * r):
-        y0 = start / r
-        angle = path_value(Ac, Bc, straight_x, np.array([y0, y0 + len(Bc)]), rotations)[1]
-        W, C = _weights(Ac, Bc, angle)
-        y = _grid_search(C, start, r, span)
-        if y is not None:
-            polish_columns(C, y, True, SCREEN_SWEEPS, 1e-13, 1.8)
-            found = _matching(Ac, Bc, W, y, rotations)
-            # the start as a point of the fine polygon: its share of the coarse edge, on the fine vertices
-            scored.append((found.value, float(np.interp(y[0] % len(Bc), np.arange(len(ends)), ends)), found.angle))
-    scored.sort(key=lambda item: -item[0])
-    starts = []
-    for _, y, angle in scored:                                  # distinct starts: the ascent merges many
-        if all(min(abs(y - other) % len(B), len(B) - abs(y - other) % len(B)) > 0.5 for other, _ in starts):
-            starts.append((y, angle))
-        if len(starts) == SEEDS:
+    M = r * len(Bc)
+    if rotations:
+        # the best angle of the straight path from each start turns once through [0, pi) as the start goes round (by
+        # half the second curve's turning): no one angle serves every start, so the starts fall into runs of close
+        # angles, each screened at one angle (best paths need not cross at one weight, not at several)
+        straight = straight_angles(Ac, Bc, r) % np.pi
+        bins = np.floor(straight * (SCREEN_ANGLES / np.pi)).astype(np.int64) % SCREEN_ANGLES
+        lasts = np.append(np.flatnonzero(np.diff(bins) != 0), M - 1)           # the last start of each run
+        runs = zip(np.append(0, lasts[:-1] + 1), lasts)
+    else:
+        runs, bins = [(0, M - 1)], np.zeros(M, np.int64)
+    values, at, paths = [], [], []
+    near, width = np.zeros(len(Ac) + 1, np.int64), M
+    for first, last in runs:
+        angle = (bins[first] + 0.5) * (np.pi / SCREEN_ANGLES) if rotations else 0.0
+        found, crossings = screen_starts(_weights(Ac, Bc, angle)[1], r, int(first), int(last), M, near, width)
+        near, width = crossings[-1] + 1, int(SCREEN_BAND * M)
+        values.append(found)
+        paths.extend(crossings)
+        at.append(np.full(len(found), angle))
+    values, at = np.concatenate(values), np.concatenate(at)
+    where = np.arange(M) / r
+    kept = _distinct(where, len(Bc), values, SCREEN_KEEP)
+    # the kept starts polished (step 4, short) at their angle, then ranked again
+    polished = []
+    for k in kept:
+        W, C = _weights(Ac, Bc, at[k])
+        y = paths[k] / r
+        polish_columns(C, y, True, SCREEN_SWEEPS, 1e-13, 1.8)
+        polished.append(_matching(Ac, Bc, W, y, rotations))
+    # each start as a point of the fine polygon: its share of the coarse edge, on the fine vertices
+    where = np.array([np.interp(m.y[0] % len(Bc), np.arange(len(ends)), ends) for m in polished])
+    chosen = _distinct(where, len(B), np.array([m.value for m in polished]), SEEDS)
+    return [(float(where[k]), polished[k].angle) for k in chosen]
+
+
+def _distinct(where, k2, values, count):
+    """The indices of the ``count`` best ``values`` whose starts ``where`` are more than half an edge apart on a
+    polygon of ``k2`` edges (the ascent merges nearby starts)."""
+    chosen = []
+    for k in np.argsort(-values, kind="stable"):
+        if all(min(abs(where[k] - where[c]) % k2, k2 - abs(where[k] - where[c]) % k2) > 0.5 for c in chosen):
+            chosen.append(int(k))
+        if len(chosen) == count:
             break
-    return starts
+    return chosen
 
 
 def match(A, B, *, closed: bool, rotations: bool) -> Matching:
@@ -279,34 +310,27 @@ def candidates(A, B, *, closed: bool, rotations: bool) -> list:
     The value :math:`F` is the chordal part of the distance; the geodesic distance of the registered pair is
     monotone in it for open curves, not always for closed ones (:math:`\sqrt{\theta_1^2 + \theta_2^2}` against
     :math:`\cos\theta_1 + \cos\theta_2`), so the route measures every candidate exactly."""
-    k1, k2 = len(A), len(B)
-    if not closed:
-        angle = path_value(A, B, np.array([0.0, k1]), np.array([0.0, k2]), rotations)[1]
-        found = _follow(A, B, 0, angle, False, rotations)
-        return [] if found is None else [found]
-    r = grid_points(k1, k2)
-    found = []
-    for y0, angle in _starts(A, B, rotations):
-        followed = _follow(A, B, int(round(y0 * r)) % (k2 * r), angle, True, rotations)
-        if followed is None:
-            continue
-        for cut in sorted({int(share * k1) % k1 for share in RECUTS}):
-            followed = _recut(A, B, followed, cut, rotations)
-        found.append(followed)
+    found = _one_way(A, B, closed, rotations) + [_inverse(m) for m in _one_way(B, A, closed, rotations)]
     return sorted(found, key=lambda m: -m.value)
 
 
-def _recut(A, B, found: Matching, cut: int, rotations: bool) -> Matching:
-    """Step 4 of the module docstring (closed curves): steps 2 and 3 again from where ``found`` crosses the first
-    polygon's vertex ``cut``, the better of the two matchings (its ``x`` then runs from ``cut`` to ``cut + k1``)."""
+def _one_way(A, B, closed, rotations) -> list:
+    """The matchings found by the search from the first polygon's side (module docstring)."""
     k1, k2 = len(A), len(B)
+    if not closed:
+        angle = path_value(A, B, np.array([0.0, k1]), np.array([0.0, k2]), rotations)[1]
+        return [_follow(A, B, 0, angle, False, rotations)]
     r = grid_points(k1, k2)
-    x_cut = cut + k1 * np.floor((found.x[0] - cut) / k1 + 1)        # the vertex cut within the path's range of x
-    y_cut = float(np.interp(x_cut, found.x, found.y))
-    again = _follow(np.roll(A, -cut), B, int(round(y_cut * r)) % (k2 * r), found.angle, True, rotations)
-    if again is None or again.value <= found.value:
-        return found
-    return again._replace(x=again.x + cut)
+    found = []
+    for y0, angle in _starts(A, B, rotations):
+        found.append(_follow(A, B, int(round(y0 * r)) % (k2 * r), angle, True, rotations))
+    return found
+
+
+def _inverse(found: Matching) -> Matching:
+    r"""A matching of the second polygon to the first as one of the first to the second (the same path, its value at
+    the opposite angle: :math:`\mathrm{Re}(e^{i\alpha}\bar B_jA_i) = \mathrm{Re}(e^{-i\alpha}\bar A_iB_j)`)."""
+    return found._replace(x=found.y, y=found.x, angle=-found.angle)
 
 
 def registered_pair(pair: PolygonPair, matching: Matching) -> PolygonPair:

@@ -6,6 +6,7 @@ r"""References for the matching of polygons (:mod:`curvelib.planar.matching`), c
 - :func:`brute_force_match`: the best matching through a fine grid by a plain dynamic programme over *every* start
   of the second polygon on that grid and every angle of a grid of angles, each step's weight by the midpoint rule
   of :func:`path_inner_product` (compiled, but sharing no code with the library's search);
+- :func:`grid_columns_match`: the columns' dynamic programme over every pair of grid points, no pruning;
 - :func:`continuous_open_match`: open curves, a smooth monotone warp (a cumulative softmax of ``knots`` values)
   optimised by ``scipy.optimize.minimize`` from the identity, with the value of its polygon interpolant.
 
@@ -19,7 +20,8 @@ import math
 import numba
 import numpy as np
 
-__all__ = ["path_pieces_of", "path_inner_product", "brute_force_match", "continuous_open_match", "lifts_of"]
+__all__ = ["path_pieces_of", "path_inner_product", "brute_force_match", "continuous_open_match", "lifts_of",
+           "grid_columns_match"]
 
 _jit = numba.njit(cache=True)
 
@@ -168,3 +170,34 @@ def continuous_open_match(A, B, *, rotations, knots=12, seed=0):
         theta = minimize(negative, theta, method=method, options={"maxiter": 4000, "xatol": 1e-6, "fatol": 1e-10}
                          if method == "Nelder-Mead" else {"maxiter": 4000}).x
     return -negative(theta), x, path(theta)
+
+
+def grid_columns_match(W, r, start, turn=None):
+    r"""The best path through the grid of ``r`` points per edge crossing each line ``x = i`` (the columns' formula of
+    :mod:`curvelib.planar.matching`), from ``y = start / r`` to ``(start + turn) / r`` (``turn = r k2`` by default), by a
+    plain dynamic programme over *every* pair of grid points on consecutive lines: ``(value, crossings)``.
+
+    The columns' values from their definition: :math:`Q_i` by ``np.interp`` on the cumulative squared weights of
+    ``W`` (``(k1, k2)``), read periodically; no pruning, no bands, ``O(k1 M^2)``.
+    """
+    k1, k2 = W.shape
+    turn = r * k2 if turn is None else turn
+    ys = (start + np.arange(turn + 1)) / r
+    E = np.full(turn + 1, -np.inf)
+    E[0] = 0.0
+    P = np.zeros((k1 + 1, turn + 1), np.int64)
+    for i in range(k1):
+        knots = np.arange(k2 + 1.0)
+        sums = np.concatenate([[0.0], np.cumsum(W[i] ** 2)])
+        Q = np.interp(ys - k2 * np.floor(ys / k2), knots, sums) + np.floor(ys / k2) * sums[k2]
+        gain = np.sqrt(np.maximum(Q[None, :] - Q[:, None], 0.0))
+        gain[np.tril_indices(turn + 1, -1)] = -np.inf             # a path does not go down
+        total = E[:, None] + gain
+        P[i + 1] = np.argmax(total, axis=0)
+        E = total[P[i + 1], np.arange(turn + 1)]
+    crossings = np.empty(k1 + 1, np.int64)
+    b = turn
+    for i in range(k1, -1, -1):
+        crossings[i] = b
+        b = P[i, b]
+    return float(E[turn]), (start + crossings) / r

@@ -198,6 +198,14 @@ MUTANTS = [
     Mutant("cell-sign-fixed", "the matching's cell weights without the free sign of the lift (max(Re, 0) instead of "
            "|Re|: a lift that may not change sign between pieces)", "planar/_compiled_matching.py",
            "W[i, j] = abs((a * B[j]).real)", "W[i, j] = max((a * B[j]).real, 0.0)"),
+    Mutant("band-best-choice-wrong-way", "the divide and conquer of the matching's programme scans the left half's "
+           "best choices above the middle's instead of below (the monotone best choice taken the wrong way)",
+           "planar/_compiled_matching.py",
+           "stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3] = left, mid - 1, first, where",
+           "stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3] = left, mid - 1, where, last"),
+    Mutant("screen-band-capped-by-lower-path", "the screening of every start seeks a middle start's path at most an "
+           "edge above the lower start's, not up to the upper start's", "planar/_compiled_matching.py",
+           "hi[i] = min(paths[above, i], s + M)", "hi[i] = min(paths[below, i] + r, s + M)"),
     Mutant("reversal-never-searched", "modulo_reversal accepted but the second polygon never matched backwards",
            "planar/shape_space.py",
            "    for backwards in ((False, True) if options.modulo_reversal else (False,)):\n        second",
