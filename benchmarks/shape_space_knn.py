@@ -1,16 +1,14 @@
-"""Nearest-neighbour classification of a stratified subset of the shipped cells, with and without the quotient by
-reparametrizations.
+"""Nearest-neighbour classification of the shipped cells, with and without the quotient by reparametrizations.
 
-    python benchmarks/shape_space_knn.py [--out book/data/shape_space_knn.json] [--per-class 25] [--processes 2]
+    python benchmarks/shape_space_knn.py [--out book/data/shape_space_knn.json] [--per-class N] [--processes 2]
 
-The distance modulo reparametrization costs tens of milliseconds per pair (chapter "Shape space"), so the 211,575
-pairs of all 650 cells would take hours; this benchmark takes the first ``per_class`` cells of each of the six
-classes (cell line x treatment, in the shipped order), resamples them to n = 48 vertices by arc length, and computes
-the H^1 distance matrices modulo rotations and the starting point, with and without scaling, each also modulo
-reparametrization instead of the starting point; the L^2 baselines of benchmarks/cells_knn.py on the same polygons;
-and the leave-one-out k-nearest-neighbour accuracy (k = 5) for the cell line and for the treatment, with the binomial
-standard error and the majority-class rate of the subset.  The results, the parameters, the provenance and a seeded
-sample of each matrix's entries are written as JSON for the chapter "Shape space", which recomputes a few of them.
+All 650 cells by default (``--per-class N``: the first N cells of each of the six classes, cell line x treatment, in
+the shipped order), resampled to n = 48 vertices by arc length; the H^1 distance matrices modulo rotations and the
+starting point, with and without scaling, each also modulo reparametrization instead of the starting point; the L^2
+baselines of benchmarks/cells_knn.py on the same polygons; and the leave-one-out k-nearest-neighbour accuracy
+(k = 5) for the cell line and for the treatment, with the binomial standard error and the majority-class rate.
+The results, the parameters, the provenance (the time of each matrix) and a seeded sample of each matrix's entries
+are written as JSON for the chapter "Shape space", which recomputes a few of them.
 """
 
 from __future__ import annotations
@@ -48,12 +46,12 @@ def stratified(lines, treatments, per_class):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default="book/data/shape_space_knn.json")
-    parser.add_argument("--per-class", type=int, default=25)
+    parser.add_argument("--per-class", type=int, default=None, help="the first N cells of each class (default: all)")
     parser.add_argument("--processes", type=int, default=2)
     args = parser.parse_args()
     start = time.perf_counter()
     outlines, lines, treatments = cl.datasets.load_cells()
-    pick = stratified(lines, treatments, args.per_class)
+    pick = np.arange(len(outlines)) if args.per_class is None else stratified(lines, treatments, args.per_class)
     lines, treatments = np.asarray(lines)[pick], np.asarray(treatments)[pick]
     polygons = [cl.resample(outlines[i], N_VERTICES) for i in pick]
     matrices, seconds = timed_matrices(polygons, VARIANTS, args.processes)
