@@ -30,4 +30,5 @@ dependencies:
       - django-static-mathjax==3.2.2.1   # not on conda-forge; MathJax served offline by the book
       - playwright==1.66.0               # browser tests (use the system Chromium)
       - check-jsonschema==0.39.0         # workflow lint
+      - fdasrsf==2.7.5                   # the SRV baseline of make bench (the bench extra)
       - -e .

@@ -393,18 +393,26 @@ def measure_bandwidth(n=2 * 10**7):
     return 2 * a.nbytes / t
 
 
-def bench_shape_space(sizes=(32, 64, 128), pairs=10):
+def bench_shape_space(sizes=(32, 64, 128), pairs=10, growth=(32, 64, 128, 256, 512, 1024), srv_pairs=3):
     print("\n## shape space: distances modulo reparametrization (curvelib.planar.shape_space), pairs of cells, every "
           "quotient")
-    print("beside the distance modulo the starting vertex (vertex i against vertex i, the same numbers of vertices), and "
-          "the search's shortfall: how much longer than with 8 starts followed instead of the default")
+    print("beside the distance modulo the starting vertex (vertex i against vertex i, the same numbers of vertices), "
+          "fdasrsf's elastic (SRV) distance on the first pairs (another metric, the same quotients: its cost), how often "
+          "the search from the second polygon's side finds the better matching, and the search's shortfall: how much "
+          "longer than with 6 starts followed instead of the default")
+    from srv_baseline import available, srv_distance
+
     from curvelib.planar import matching
 
     outlines, _, _ = cl.datasets.load_cells()
     pick = np.random.default_rng(3).choice(len(outlines), 2 * pairs, replace=False)
     every = dict(modulo_rotations=True, modulo_scaling=True)
-    print(f"{'n':>5} {'reparam ms/pair':>16} {'starting point ms':>18} {'ratio':>7} {'mean d':>8} {'mean d without':>15} "
-          f"{'8 starts: longer in':>20} {'by at most':>11}")
+    srv = available()
+    if not srv:
+        print("(fdasrsf is not installed: pip install -e '.[bench]' for its column)")
+    print(f"{'n':>5} {'reparam ms/pair':>16} {'starting point ms':>18} {'ratio':>7} {'fdasrsf ms':>11} "
+          f"{'fdasrsf/ours':>13} {'mean d':>8} {'mean d without':>15} {'second side better':>19} "
+          f"{'6 starts: longer in':>20} {'by at most':>11}")
     for n in sizes:
         cells = [cl.resample(outlines[i], n) for i in pick]
         couples = [(cells[2 * k], cells[2 * k + 1]) for k in range(pairs)]
@@ -415,14 +423,47 @@ def bench_shape_space(sizes=(32, 64, 128), pairs=10):
         t0 = time.perf_counter()
         d0 = np.array([cl.distance(a, b, modulo_starting_point=True, **every) for a, b in couples])
         t_plain = (time.perf_counter() - t0) / pairs
+        if srv:
+            t0 = time.perf_counter()
+            for a, b in couples[:srv_pairs]:
+                srv_distance(a, b)
+            t_srv = (time.perf_counter() - t0) / srv_pairs
+            srv_columns = f"{1e3 * t_srv:>11.0f} {t_srv / t_reparam:>13.0f}"
+        else:
+            srv_columns = f"{'-':>11} {'-':>13}"
+        second = 0
+        for a, b in couples:                  # the values of the two sides' searches, lifts as the route builds them
+            A, B = (matching.unit_lift(*_lift_parts(c)) for c in (a, b))
+            one = max(m.value for m in matching._one_way(A, B, True, True))
+            other = max(m.value for m in matching._one_way(B, A, True, True))
+            second += other > one * (1 + 1e-12)
         seeds = matching.SEEDS
         try:
-            matching.SEEDS = 8
-            d8 = np.array([cl.distance(a, b, modulo_reparametrization=True, **every) for a, b in couples])
+            matching.SEEDS = 6
+            d6 = np.array([cl.distance(a, b, modulo_reparametrization=True, **every) for a, b in couples])
         finally:
             matching.SEEDS = seeds
-        print(f"{n:>5} {1e3 * t_reparam:>16.1f} {1e3 * t_plain:>18.2f} {t_reparam / t_plain:>7.0f} {d.mean():>8.4f} "
-              f"{d0.mean():>15.4f} {int(np.sum(d > d8 + 1e-9)):>17}/{pairs} {np.max(d - d8):>11.1e}")
+        print(f"{n:>5} {1e3 * t_reparam:>16.1f} {1e3 * t_plain:>18.2f} {t_reparam / t_plain:>7.0f} {srv_columns} "
+              f"{d.mean():>8.4f} {d0.mean():>15.4f} {second:>16}/{pairs} {int(np.sum(d > d6 + 1e-9)):>17}/{pairs} "
+              f"{np.max(d - d6):>11.1e}")
+    # how the cost grows with n: one pair of cells resampled, the best of three runs
+    a, b = outlines[pick[0]], outlines[pick[1]]
+    times = []
+    for n in growth:
+        first, second = cl.resample(a, n), cl.resample(b, n)
+        times.append(repeat_times(lambda: cl.distance(first, second, modulo_reparametrization=True, **every),
+                                  repeat=3)[1])
+    exponent = np.polyfit(np.log(growth), np.log(times), 1)[0]
+    print("cost against n (one pair, every quotient): " + ", ".join(f"n = {n}: {1e3 * t:.0f} ms"
+                                                                    for n, t in zip(growth, times))
+          + f"; fitted exponent {exponent:.2f}")
+
+
+def _lift_parts(c):
+    """The complex edges and the length of a closed planar polygon (the arguments of matching.unit_lift)."""
+    z = c[:, 0] + 1j * c[:, 1]
+    e = np.roll(z, -1) - z
+    return e, float(np.abs(e).sum())
 
 
 def bench_velocity(n=4096):
@@ -513,7 +554,8 @@ def main():
     bench_stiefel_logarithms(5 if args.quick else 20)
     bench_sign_search(50 if args.quick else 1000)
     bench_cells(full=not args.quick)
-    bench_shape_space((32,) if args.quick else (32, 64, 128), 4 if args.quick else 10)
+    bench_shape_space((32,) if args.quick else (32, 64, 128), 4 if args.quick else 10,
+                      (32, 64) if args.quick else (32, 64, 128, 256, 512, 1024), 1 if args.quick else 3)
     bench_widget()
 
 

@@ -26,13 +26,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._pairs import polygon_set
+from ._pairs import pair_of, polygon_set, ragged_polygon_set
 from ._routes import parse_options
 from ._validation import as_count, as_positive_scalar, as_real_array, check_bool, check_finite
 from .outlines import check_one_orientation
 from .planar.alignment import grassmann_alignment
 from .planar.grassmann import grassmann_log
 from .planar.lift import basic_mapping, complex_edges, edge_lift, frame_of_lift, frame_of_unit_lift, lift_of_frame, unit_lift_of_frame
+from .planar.matching import common_refinement
+from .planar.shape_space import reparametrization_route
 from .planar.signs import Sweep
 from .planar.stiefel import stiefel_exp
 
@@ -83,8 +85,8 @@ class FrechetMean:
     distances : ndarray, shape (m,)
         The distances from the mean to each shape.
     shifts : ndarray, shape (m,)
-        The starting vertex of each shape matched to vertex 0 of the mean.
-    modulo_scaling, modulo_starting_point, closed : bool
+        The starting vertex of each shape matched to vertex 0 of the mean (zeros modulo reparametrization).
+    modulo_scaling, modulo_starting_point, closed, modulo_reparametrization : bool
     """
 
     mean: np.ndarray
@@ -100,6 +102,7 @@ class FrechetMean:
     modulo_scaling: bool
     modulo_starting_point: bool
     closed: bool = True
+    modulo_reparametrization: bool = False
 
     @property
     def success(self) -> bool:
@@ -169,21 +172,66 @@ def _logs(geometry, Y_mu, r_mu, Y, r, modulo_scaling, modulo_starting_point, sea
     return dY, rho, np.sqrt(4 * rho**2 + 2 * theta2), shifts
 
 
+def _refined_frame(c, closed):
+    """The frame ``(edges, 2)`` and radius of one planar polygon (not centred: the frame sees only the edges)."""
+    Y, r = frame_of_lift(edge_lift(complex_edges(c[None], closed)))
+    return Y[0], float(r[0])
+
+
+def _registered_logs(geometry, Y_mu, r_mu, polygons, options, search):
+    r"""Modulo reparametrization: the logarithm at the mean of each shape registered to it, on the mean's edges.
+
+    Each shape is matched to the mean (the route of :mod:`curvelib.planar.shape_space`); on the common refinement
+    the mean is the same curve and the registered shape a polygon vertex for vertex against it, whose logarithm is
+    that of the quotient (``geometry``).  The refined mean's frame row on a piece that covers the share ``tau`` of the
+    mean's edge ``i`` is :math:`\sqrt\tau\,Y_i`, so the mean's polygons of its own ``k`` edges are a linear slice of
+    the refined ones, totally geodesic (Theorem 4.1), and the gradient along them is the orthogonal projection of the
+    refined logarithm, :math:`\delta Y_i = \sum_{\text{pieces of } i}\sqrt\tau\,\delta Y_p` (it keeps
+    :math:`Y^T\delta Y`, so tangency and horizontality).  Returns ``(dY (m, k, 2), rho, distances, shifts)``."""
+    closed = polygons.closed
+    mu = polygon_of_frame(Y_mu, r_mu, closed)
+    k = len(Y_mu)
+    logs, rho, dist = np.zeros((len(polygons.P), k, 2)), np.zeros(len(polygons.P)), np.zeros(len(polygons.P))
+    for j, c in enumerate(polygons.P):
+        found = reparametrization_route(pair_of(mu, c, closed, same_shape=False), options)
+        if found.status not in ("converged", "collapse"):
+            raise RuntimeError(f"shapes[{j}]: no geodesic to the mean found ({found.status}): {found.message}")
+        x = common_refinement(found.matching, k, len(c) if closed else len(c) - 1, closed)[0]
+        Y_ref, _ = _refined_frame(found.refined, closed)
+        Y_reg, r_j = _refined_frame(found.registered, closed)
+        dY, theta2, _ = geometry.logs(Y_ref, Y_reg[None], False, search)
+        tau = np.mod(np.diff(np.append(x, x[0] + k)), k) if closed else np.diff(x)
+        edge = np.floor(x[:len(tau)] + 0.5 * tau).astype(np.int64) % k          # the mean's edge under each piece
+        np.add.at(logs[j], edge, np.sqrt(tau)[:, None] * dY[0])
+        rho[j] = 0.0 if options.modulo_scaling else np.log(r_j / r_mu)
+        dist[j] = np.sqrt(4 * rho[j] ** 2 + 2 * theta2[0])
+    return logs, rho, dist, np.zeros(len(polygons.P), int)
+
+
 def frechet_mean(shapes, *, closed: bool = True, modulo_scaling: bool = True, modulo_starting_point=None,
+                 modulo_reparametrization: bool = False, modulo_reversal: bool = False,
                  sign_search: str = "sweep", tol: float = 1e-8, max_iter: int = 100, init=None) -> FrechetMean:
     r"""The Karcher mean of planar polygons modulo rotations (module docstring).
 
     Parameters
     ----------
     shapes : sequence of array_like, each (n, 2)
-        Planar polygons with the same number of vertices (:func:`curvelib.resample` them); closed ones must all
-        turn the same way.
+        Planar polygons with the same number of vertices (:func:`curvelib.resample` them; any numbers modulo
+        reparametrization); closed ones must all turn the same way (unless ``modulo_reversal``).
     closed : bool
         ``False``: open polygons (Remark 4.4), on the sphere of lifts.
     modulo_scaling : bool
         The quotient by scaling, besides rotations (which are always factored out).
     modulo_starting_point : bool, optional
         The quotient by the starting vertex (closed polygons only; default: ``closed``).
+    modulo_reparametrization : bool
+        Shape space (Remark 2.6): each shape is registered to the current mean at every step (the matching of
+        :func:`curvelib.distance` with ``modulo_reparametrization=True``) and the mean is sought among the polygons
+        of ``init``'s number of vertices, with the gradient of the registered logarithms projected on them (exact:
+        those polygons are totally geodesic, Theorem 4.1).  The registrations are found by a heuristic search, so
+        the distances are upper bounds and the mean is a stationary point of their sum.
+    modulo_reversal : bool
+        With ``modulo_reparametrization``: the orientation-reversing reparametrizations too.
     sign_search : str
         Closed polygons: ``"sweep"`` or ``"exhaustive"`` (:func:`curvelib.planar.planar_distance`); open
         polygons' signs are found exactly whichever is given.
@@ -192,7 +240,7 @@ def frechet_mean(shapes, *, closed: bool = True, modulo_scaling: bool = True, mo
     max_iter : int
     init : array_like, shape (n, 2), optional
         The starting point (default: the shape with the smallest sum of squared distances to the
-        others among the first 20, the medoid of a sample).
+        others among the first 20, the medoid of a sample; modulo reparametrization among the first 5).
 
     Returns
     -------
@@ -215,35 +263,62 @@ def frechet_mean(shapes, *, closed: bool = True, modulo_scaling: bool = True, mo
     ('converged', True)
     """
     closed = check_bool(closed, "closed")
+    modulo_reparametrization = check_bool(modulo_reparametrization, "modulo_reparametrization")
+    modulo_reversal = check_bool(modulo_reversal, "modulo_reversal")
     if modulo_starting_point is None:
         modulo_starting_point = closed
     if sign_search not in ("sweep", "exhaustive"):
         raise ValueError(f"sign_search must be 'sweep' or 'exhaustive', got {sign_search!r}")
-    P, Y, r = _frames(shapes, closed)
-    m, n = P.shape[:2]
-    options = parse_options(n, 2, closed=closed, modulo_rotations=True, modulo_scaling=modulo_scaling,
-                            modulo_starting_point=modulo_starting_point, sign_search=sign_search)
-    geometry = GEOMETRIES[options.route]
-    modulo_scaling, modulo_starting_point = options.modulo_scaling, options.modulo_starting_point
     tol = as_positive_scalar(tol, "tol")
     if isinstance(max_iter, bool) or not isinstance(max_iter, (int, np.integer)) or max_iter < 1:
         raise ValueError(f"max_iter must be an integer >= 1, got {max_iter!r}")
+    if modulo_reparametrization:
+        if closed and modulo_starting_point is not True:
+            raise ValueError("modulo_reparametrization includes the starting point of closed polygons (the "
+                             "reparametrizations of the circle turn it): leave modulo_starting_point unset or True")
+        polygons = ragged_polygon_set(shapes, closed)
+        if closed and not modulo_reversal:
+            check_one_orientation(polygons.P, hint="; or pass modulo_reversal=True")
+        n = len(polygons.P[0]) if init is None else len(np.asarray(init))
+        options = parse_options(n, 2, closed=closed, modulo_rotations=True, modulo_scaling=modulo_scaling,
+                                sign_search=sign_search, modulo_reparametrization=True, modulo_reversal=modulo_reversal)
+        geometry = GEOMETRIES["grassmann" if closed else "open modulo rotations"]
+        radii = np.sqrt(2 * polygons.L)
+
+        def logs(Y_mu, r_mu):
+            return _registered_logs(geometry, Y_mu, r_mu, polygons, options, sign_search)
+
+        def frame(k):
+            return _refined_frame(polygons.P[k], closed)
+        sample = np.arange(min(len(polygons.P), 5))
+    else:
+        P, Y, radii = _frames(shapes, closed)
+        options = parse_options(P.shape[1], 2, closed=closed, modulo_rotations=True, modulo_scaling=modulo_scaling,
+                                modulo_starting_point=modulo_starting_point, sign_search=sign_search)
+        geometry = GEOMETRIES[options.route]
+
+        def logs(Y_mu, r_mu):
+            return _logs(geometry, Y_mu, r_mu, Y, radii, options.modulo_scaling, options.modulo_starting_point,
+                         sign_search)
+
+        def frame(k):
+            return Y[k], float(radii[k])
+        sample = np.arange(min(len(P), 20))
+    modulo_scaling, modulo_starting_point = options.modulo_scaling, options.modulo_starting_point
     if init is None:
-        sample = np.arange(min(m, 20))
-        cost = [np.sum(_logs(geometry, Y[k], r[k], Y, r, modulo_scaling, modulo_starting_point, sign_search)[2] ** 2)
-                for k in sample]
-        Y_mu, r_mu = Y[sample[int(np.argmin(cost))]], float(r[sample[int(np.argmin(cost))]])
+        cost = [np.sum(logs(*frame(k))[2] ** 2) for k in sample]
+        Y_mu, r_mu = frame(sample[int(np.argmin(cost))])
     else:
         init = polygon_set([init], closed).P[0]
-        if init.shape != P.shape[1:]:
+        if not modulo_reparametrization and init.shape != P.shape[1:]:
             raise ValueError(f"init must have the shape {P.shape[1:]} of the shapes, got {init.shape}")
         (_, (Y_mu,), (r_mu,)) = _frames([init], closed)
         r_mu = float(r_mu)
     if modulo_scaling:
-        r_mu = float(np.exp(np.mean(np.log(r))))
+        r_mu = float(np.exp(np.mean(np.log(radii))))
     status, norm = "not_converged", np.inf
     for iteration in range(1, max_iter + 1):
-        dY, rho, dist, shifts = _logs(geometry, Y_mu, r_mu, Y, r, modulo_scaling, modulo_starting_point, sign_search)
+        dY, rho, dist, shifts = logs(Y_mu, r_mu)
         step, step_r = dY.mean(axis=0), float(rho.mean())
         norm = float(np.sqrt(2 * np.sum(step**2) + 4 * step_r**2))
         if norm < tol:
@@ -253,10 +328,11 @@ def frechet_mean(shapes, *, closed: bool = True, modulo_scaling: bool = True, mo
         r_mu *= float(np.exp(step_r))
     else:
         iteration = max_iter
-        dY, rho, dist, shifts = _logs(geometry, Y_mu, r_mu, Y, r, modulo_scaling, modulo_starting_point, sign_search)
+        dY, rho, dist, shifts = logs(Y_mu, r_mu)
     return FrechetMean(mean=polygon_of_frame(Y_mu, r_mu, closed), frame=Y_mu, radius=r_mu, status=status, iterations=iteration,
                        gradient_norm=norm, tangents=dY, log_radii=rho, distances=dist, shifts=shifts,
-                       modulo_scaling=modulo_scaling, modulo_starting_point=modulo_starting_point, closed=closed)
+                       modulo_scaling=modulo_scaling, modulo_starting_point=modulo_starting_point, closed=closed,
+                       modulo_reparametrization=modulo_reparametrization)
 
 
 @dataclass

@@ -235,3 +235,44 @@ def test_a_matrix_of_outlines_with_different_numbers_of_points(rng):
             assert D[j, i] == pytest.approx(cl.distance(shapes[j], shapes[i], **options), rel=1e-9)
     with pytest.raises(ValueError, match="turn both ways.*pass modulo_reversal=True"):
         cl.distance_matrix(shapes, modulo_rotations=True, modulo_reparametrization=True)
+
+
+def test_the_mean_modulo_reparametrization_descends_along_its_gradient():
+    """The Karcher step modulo reparametrization: its gradient (the registered logarithms projected on the mean's
+    edges, sqrt(tau) per piece) against central differences of the sum of squared shape-space distances along a
+    random horizontal direction (a projection by tau instead of sqrt(tau) is off by a factor of 5 here); the mean of
+    cells with different numbers of vertices lowers that sum below the medoid's and below that of the mean of their
+    24-gons without the quotient; its distances are those of curvelib.distance; tangent PCA runs on its tangents."""
+    from curvelib import statistics as st
+    from curvelib.planar.stiefel import stiefel_exp
+
+    outlines, _, _ = cl.datasets.load_cells()
+    cells = [cl.resample(outlines[i], 24 + 4 * i) for i in range(5)]
+    options = dict(modulo_rotations=True, modulo_scaling=True, modulo_reparametrization=True)
+    start = st.frechet_mean(cells, modulo_reparametrization=True, max_iter=3)
+    Y, r = start.frame, start.radius
+    rng = np.random.default_rng(0)
+    V = rng.normal(size=Y.shape)
+    V -= Y @ (Y.T @ V + V.T @ Y) / 2                                  # tangent: Y^T V skew
+    turn = Y @ np.array([[0.0, -1.0], [1.0, 0.0]])
+    V -= turn * np.sum(turn * V) / np.sum(turn * turn)                # horizontal: no rotation
+
+    def half_sum(frame):
+        return 0.5 * sum(cl.distance(st.polygon_of_frame(frame, r), c, **options) ** 2 for c in cells)
+
+    eps = 1e-4
+    central = (half_sum(stiefel_exp(Y, eps * V)([1.0])[0]) - half_sum(stiefel_exp(Y, -eps * V)([1.0])[0])) / (2 * eps)
+    predicted = -2 * np.sum(start.tangents * V)                       # G = 2 |dY|^2 on frames
+    assert central == pytest.approx(predicted, rel=0.02), (central, predicted)
+    # the mean, at a loose tolerance (its vertices keep sliding slowly along it: the sum falls by 1e-5 per step)
+    mean = st.frechet_mean(cells, modulo_reparametrization=True, tol=2e-3, max_iter=60)
+    assert mean.status == "converged" and len(mean.mean) in [len(c) for c in cells]     # the medoid's
+    fresh = [cl.distance(mean.mean, c, **options) for c in cells]
+    assert fresh == pytest.approx(mean.distances, rel=1e-9, abs=1e-12)
+    medoid = min(sum(cl.distance(a, c, **options) ** 2 for c in cells) for a in cells)
+    without = st.frechet_mean([cl.resample(c, 24) for c in cells]).mean      # the mean of 24-gons, vertex by vertex
+    assert np.sum(mean.distances**2) < min(medoid, sum(cl.distance(without, c, **options) ** 2 for c in cells))
+    pca = st.tangent_pca(mean, 2)
+    assert pca.explained.sum() <= 1 and pca.shape(0, 1.0).shape == mean.mean.shape
+    with pytest.raises(ValueError, match="modulo_starting_point"):
+        st.frechet_mean(cells, modulo_reparametrization=True, modulo_starting_point=False)

@@ -78,9 +78,9 @@ from ._compiled_matching import (
 )
 from ._compiled_matching import path_value as compiled_path_value
 
-__all__ = ["Matching", "unit_lift", "grid_points", "match", "candidates", "path_value", "registered_pair", "SEEDS",
-           "ROUNDS", "GRID_ROUNDS", "COARSE_EDGES", "SCREEN_POINTS", "SCREEN_ANGLES", "SCREEN_BAND", "SCREEN_KEEP",
-           "SCREEN_SWEEPS", "SWEEPS", "POLISH_TOL"]
+__all__ = ["Matching", "unit_lift", "grid_points", "match", "candidates", "path_value", "registered_pair",
+           "common_refinement", "SEEDS", "ROUNDS", "GRID_ROUNDS", "COARSE_EDGES", "SCREEN_POINTS", "SCREEN_ANGLES",
+           "SCREEN_BAND", "SCREEN_KEEP", "SCREEN_SWEEPS", "SWEEPS", "POLISH_TOL"]
 
 #: Starts (closed curves) followed through the whole search, from each side.
 SEEDS = 2
@@ -118,10 +118,10 @@ class Matching(NamedTuple):
 
     ``x`` (``(K + 1,)``) runs from ``x[0]`` to ``x[0] + k1`` along the first polygon's edges (edge ``i`` at
     ``i <= x mod k1 <= i + 1``), ``y`` from ``y[0]`` to ``y[0] + k2`` along the second's (edge ``j`` at
-    ``j <= y mod k2 <= j + 1``; ``x[0] = y[0] = 0`` for open curves), both strictly increasing; ``angle`` is :math:`\alpha` (the second curve turned by
-    :math:`2\alpha`, 0 without rotations), ``value`` the path's :math:`F_\alpha`, ``reversed`` whether the second
-    polygon was traced backwards first (its vertex ``j`` is then vertex ``n - 1 - j`` of the given one, closed, or
-    ``n - 1 - j``, open).
+    ``j <= y mod k2 <= j + 1``; ``x[0] = y[0] = 0`` for open curves), both strictly increasing; ``angle`` is
+    :math:`\alpha` (the second curve turned by :math:`2\alpha`, 0 without rotations), ``value`` the path's
+    :math:`F_\alpha`, ``reversed`` whether the second polygon was traced backwards first (its vertex ``j`` is then
+    vertex ``n - 1 - j`` of the given one, closed, or ``n - 1 - j``, open).
     """
 
     x: np.ndarray
@@ -333,6 +333,20 @@ def _inverse(found: Matching) -> Matching:
     return found._replace(x=found.y, y=found.x, angle=-found.angle)
 
 
+def common_refinement(matching: Matching, k1: int, k2: int, closed: bool):
+    """The vertices of the common refinement of a matching of polygons of ``k1`` and ``k2`` edges, as edge coordinates
+    ``(x, y)`` on the first and on the second polygon (``(K,)`` each for closed polygons, in ``[0, k1)`` and
+    ``[0, k2)``; ``(K + 1,)`` open): the ends of the pieces of the path cut where it crosses an edge boundary of either
+    polygon (:func:`registered_pair`)."""
+    sign = -1.0 if matching.reversed else 1.0
+    xe, ye, _, _ = path_pieces(matching.x, sign * matching.y, 1, 1, 1e-10)
+    x = np.concatenate([matching.x[:1], xe])
+    y = sign * np.concatenate([sign * matching.y[:1], ye])
+    if closed:
+        x, y = np.mod(x[:-1], k1), np.mod(y[:-1], k2)          # the last point closes the polygon
+    return x, y
+
+
 def registered_pair(pair: PolygonPair, matching: Matching) -> PolygonPair:
     r"""The first polygon and the registered second one, :math:`c_2\circ\varphi`, on the common refinement of a matching.
 
@@ -345,13 +359,8 @@ def registered_pair(pair: PolygonPair, matching: Matching) -> PolygonPair:
     totally geodesic), and :math:`G` being invariant, it is :math:`d(c_1, c_2\circ\varphi)`.  Returns a validated
     pair (edges and lengths computed; ``K`` edges).
     """
-    sign = -1.0 if matching.reversed else 1.0
-    xe, ye, _, _ = path_pieces(matching.x, sign * matching.y, 1, 1, 1e-10)
-    x = np.concatenate([matching.x[:1], xe])
-    y = sign * np.concatenate([sign * matching.y[:1], ye])
     k1, k2 = len(pair.e1), len(pair.e2)
-    if pair.closed:
-        x, y = np.mod(x[:-1], k1), np.mod(y[:-1], k2)          # the last point closes the polygon
+    x, y = common_refinement(matching, k1, k2, pair.closed)
     C1, C2 = _points(pair.c1, pair.e1, x, k1), _points(pair.c2, pair.e2, y, k2)
     edges = len(C1) if pair.closed else len(C1) - 1
     E1, E2 = np.empty(edges, complex), np.empty(edges, complex)
