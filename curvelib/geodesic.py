@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _kernels as kern
+from . import elastic
 from ._integrate import MAX_NFEV, check_solver_options, check_tolerances, integrate
 from ._validation import as_polygon, as_positive_scalar, as_times, as_vertex_field, check_bool, check_closed, check_edge_lengths
 from .conservation import energy
@@ -128,8 +129,10 @@ def _check_mean_zero(x: np.ndarray, name: str, scale: float, closed: bool = True
         )
 
 
-def geodesic_acceleration(c, u, *, closed: bool = True) -> np.ndarray:
-    r"""The acceleration :math:`c_{tt} = \Gamma_c(u, u)` of Theorem 4.8, in O(n).
+def geodesic_acceleration(c, u, *, closed: bool = True, a=None, b=None, scale_invariant: bool = True) -> np.ndarray:
+    r"""The acceleration :math:`c_{tt} = \Gamma_c(u, u)` of Theorem 4.8, in O(n) (``a``, ``b``, ``scale_invariant``:
+    the elastic family of :func:`curvelib.metric`, its Euler-Lagrange equation in :mod:`curvelib.elastic`; then any
+    centroids, the acceleration in the translation section).
 
     Parameters
     ----------
@@ -167,6 +170,10 @@ def geodesic_acceleration(c, u, *, closed: bool = True) -> np.ndarray:
     """
     # Edge lengths are checked on the kernel's own output (one pass fewer than as_polygon's check).
     closed = check_closed(closed)
+    family = elastic.family(a, b, scale_invariant)
+    if family is not None:
+        c = as_polygon(c, closed=closed)
+        return elastic.elastic_acceleration(c, as_vertex_field(u, c.shape, "u"), *family, closed, scale_invariant)
     c = as_polygon(c, check_edges=False, closed=closed)
     u = as_vertex_field(u, c.shape, "u")
     scale = float(np.abs(c).max())
@@ -237,7 +244,7 @@ def _power_of_two(x: float) -> float:
 
 def shoot(c0, u0, t, *, closed: bool = True, scale_invariant: bool = True, rtol: float = 1e-10,
           atol: float = 1e-12, method: str = "DOP853", collapse_tol: float = 1e-8, max_nfev: int = MAX_NFEV,
-          **solver_options) -> GeodesicResult:
+          a=None, b=None, **solver_options) -> GeodesicResult:
     r"""Solve the geodesic equation (Theorem 4.8) from ``(c0, u0)`` with ``solve_ivp``.
 
     Parameters
@@ -266,6 +273,9 @@ def shoot(c0, u0, t, *, closed: bool = True, scale_invariant: bool = True, rtol:
         Budget of right-hand-side evaluations; when it is spent the result returns with status
         ``"solver_failure"`` and a message saying so (a geodesic whose velocity is huge for the
         time span would otherwise take astronomically many steps).
+    a, b : float, optional
+        Geodesics of the elastic metric :math:`G^{a,b}` (:func:`curvelib.metric`, :mod:`curvelib.elastic`), with or
+        without the factor :math:`1/\ell_c` (``scale_invariant``); the energy is then :math:`G^{a,b}(c_t, c_t)`.
     **solver_options
         ``max_step`` or ``first_step``, passed on to ``solve_ivp``; any other keyword is a
         ``TypeError``.
@@ -326,7 +336,11 @@ def shoot(c0, u0, t, *, closed: bool = True, scale_invariant: bool = True, rtol:
                          "geodesic's time scale exceeds the floating-point range; request shorter times")
     scale = float(kern.lengths(kern.edges(c0, closed)).sum())
     nd, ne = n * d, n if closed else n - 1
-    if scale_invariant:
+    family = elastic.check_elastic(a, b)
+    if family is not None:
+        def workspace(c, u):
+            return elastic.elastic_acceleration(c.T, u.T, *family, closed, scale_invariant).T, None
+    elif scale_invariant:
         workspace = AccelerationKernel(d, n, closed)
     else:
         def workspace(c, u):
@@ -349,8 +363,12 @@ def shoot(c0, u0, t, *, closed: bool = True, scale_invariant: bool = True, rtol:
     # G is scale-invariant and quadratic in the velocity: the energy of (p c, p q u) is q^2 that of (c, u);
     # l_c G has one factor p more (Python floats: an energy beyond the float range is inf, without a warning).
     factor = q * q * (1.0 if scale_invariant else p)
-    energies = [factor * float(e) for e in np.asarray(energy(c, u, closed=closed), dtype=float).reshape(-1)]
-    if not scale_invariant:
+    if family is not None:
+        energies = [factor * elastic.elastic_metric_value(ci, ui, ui, *family, closed, scale_invariant)
+                    for ci, ui in zip(c, u)]
+    else:
+        energies = [factor * float(e) for e in np.asarray(energy(c, u, closed=closed), dtype=float).reshape(-1)]
+    if not scale_invariant and family is None:
         energies = [e * float(kern.lengths(kern.edges(ci, closed)).sum()) for e, ci in zip(energies, c)]
     with np.errstate(over="ignore"):
         c, u = c * p, u * (p * q)

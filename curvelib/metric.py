@@ -21,6 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _kernels as kern
+from . import elastic
 from ._compiled import edges_clean, planar_metric_sums
 from ._pairs import plain_planar
 from ._validation import (
@@ -41,8 +42,8 @@ def _validated(c, *fields, closed=True):
     return (c, *out)
 
 
-def metric(c, h, k, *, closed: bool = True) -> float:
-    r"""The metric :math:`G_c(h, k)` of Theorem 3.5.
+def metric(c, h, k, *, closed: bool = True, a=None, b=None, scale_invariant: bool = True) -> float:
+    r"""The metric :math:`G_c(h, k)` of Theorem 3.5 (with ``a``, ``b``: the elastic metric :math:`G^{a,b}`).
 
     Parameters
     ----------
@@ -53,6 +54,12 @@ def metric(c, h, k, *, closed: bool = True) -> float:
         not change the value: the form is degenerate along translations.
     closed : bool
         ``False`` for an open polygon (Remark 4.4): the sum runs over its ``n - 1`` edges.
+    a, b : float, optional
+        The elastic metric :math:`G^{a,b}` of the paper's introduction (:mod:`curvelib.elastic`): the tangential
+        part of :math:`D_sh` weighted by :math:`a^2`, the normal part by :math:`b^2` (in :math:`\mathbb R^d`, the
+        rest of :math:`D_sh`).  Neither given: :math:`a = b = 1`, the paper's metric.
+    scale_invariant : bool
+        ``False``: without the factor :math:`1/\ell_c` (the unscaled metric of :mod:`curvelib.unscaled`).
 
     Returns
     -------
@@ -69,6 +76,10 @@ def metric(c, h, k, *, closed: bool = True) -> float:
     >>> round(cl.metric(c, c, c), 12), round(cl.metric(c, c @ [[0, 1], [-1, 0]], c @ [[0, 1], [-1, 0]]), 12)
     (1.0, 1.0)
     """
+    family = elastic.family(a, b, scale_invariant)
+    if family is not None:
+        c, h, k = _validated(c, ("h", h), ("k", k), closed=closed)
+        return elastic.elastic_metric_value(c, h, k, *family, closed, scale_invariant)
     value = _planar_metric(c, h, k, closed)
     if value is not None:
         return value
@@ -104,8 +115,8 @@ def _planar_metric(c, h, k, closed):
     return value if value - value == 0.0 else None
 
 
-def momentum(c, h, *, closed: bool = True) -> np.ndarray:
-    r"""The momentum map :math:`\check G_c(h)` of Theorem 3.5.
+def momentum(c, h, *, closed: bool = True, a=None, b=None, scale_invariant: bool = True) -> np.ndarray:
+    r"""The momentum map :math:`\check G_c(h)` of Theorem 3.5 (``a``, ``b``, ``scale_invariant``: as in :func:`metric`).
 
     :math:`(\check G_c h)^i = \frac1{\ell_c}\Big(\frac{h^i-h^{i-1}}{\ell^{i-1}} - \frac{h^{i+1}-h^i}{\ell^i}\Big)`,
     i.e. :math:`\frac1{\ell_c} D_s^*(D_s h\, ds)`.  The result (shape ``(n, d)``) always
@@ -122,12 +133,16 @@ def momentum(c, h, *, closed: bool = True) -> np.ndarray:
     True
     """
     c, h = _validated(c, ("h", h), closed=closed)
+    family = elastic.family(a, b, scale_invariant)
+    if family is not None:
+        return elastic.elastic_momentum(c, h, *family, closed, scale_invariant)
     ell = kern.lengths(kern.edges(c, closed))
     return kern.d_s_adjoint(ell, kern.edges(h, closed), closed) / ell.sum()
 
 
-def cometric(c, alpha, beta, *, closed: bool = True) -> float:
-    r"""The cometric :math:`G_c^{-1}(\alpha, \beta)` of Theorem 3.5.
+def cometric(c, alpha, beta, *, closed: bool = True, a=None, b=None, scale_invariant: bool = True) -> float:
+    r"""The cometric :math:`G_c^{-1}(\alpha, \beta)` of Theorem 3.5 (``a``, ``b``, ``scale_invariant``: as in
+    :func:`metric`; then :math:`\langle\alpha, K\beta\rangle` with :func:`velocity`).
 
     .. math:: G^{-1}_c(\alpha,\beta) = \sum_{i,j}\big(\lambda^1\lambda^{\max(i,j)} - \lambda^i\lambda^j\big)\langle\alpha^i,\beta^j\rangle
 
@@ -162,6 +177,9 @@ def cometric(c, alpha, beta, *, closed: bool = True) -> float:
     c, alpha, beta = _validated(c, ("alpha", alpha), ("beta", beta), closed=closed)
     check_sum_zero(alpha, None, "alpha", "T*PI^1_0")
     check_sum_zero(beta, None, "beta", "T*PI^1_0")
+    family = elastic.family(a, b, scale_invariant)
+    if family is not None:
+        return float(np.sum(alpha * elastic.elastic_velocity(c, beta, *family, closed, scale_invariant)))
     ell = kern.lengths(kern.edges(c, closed))
     if closed:
         a = kern.d_s_adjoint_inverse_over_ds(ell, alpha)
@@ -238,8 +256,9 @@ def extended_cometric(c, *, closed: bool = True) -> np.ndarray:
     return K
 
 
-def velocity(c, alpha, *, closed: bool = True) -> np.ndarray:
-    r"""Apply the extended cometric: :math:`\check K_c\alpha` (Definition 5.1, Lemma 5.2).
+def velocity(c, alpha, *, closed: bool = True, a=None, b=None, scale_invariant: bool = True) -> np.ndarray:
+    r"""Apply the extended cometric: :math:`\check K_c\alpha` (Definition 5.1, Lemma 5.2; ``a``, ``b``,
+    ``scale_invariant``: as in :func:`metric`).
 
     :math:`\check K_c = \iota_1\circ(\check G_c|_{\mathcal P^1_0})^{-1}\circ\iota_1^*`.
     The mean of ``alpha`` is removed (:math:`\iota_1^*`), then
@@ -276,6 +295,11 @@ def velocity(c, alpha, *, closed: bool = True) -> np.ndarray:
     closed = check_closed(closed)
     c = as_polygon(c, check_edges=False, closed=closed)    # the edges are checked below, on the kernel's lengths
     alpha = as_vertex_field(alpha, c.shape, "alpha")
+    family = elastic.family(a, b, scale_invariant)
+    if family is not None:
+        c = as_polygon(c, closed=closed)
+        zero_sum = alpha - kern.section_weights(len(c), closed=closed)[:, None] * alpha.sum(axis=0)   # iota_1^*
+        return elastic.elastic_velocity(c, zero_sum, *family, closed, scale_invariant)
     cT = np.ascontiguousarray(c.T)
     ell = kern.lengths_cm(kern.edge_diff_cm(cT, np.empty((cT.shape[0], cT.shape[1] - (not closed)))))
     check_edge_lengths(ell, float(np.abs(cT).max()), "c", closed)

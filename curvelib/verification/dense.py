@@ -17,7 +17,7 @@ from ..operators import edge_lengths, tail_sums
 __all__ = ["random_polygon", "random_open_polygon", "difference_matrix", "dense_d_s", "dense_momentum_matrix",
            "dense_cometric_weights", "lstsq_inverse", "mass_matrix", "hamiltonian_hessian", "penrose_residuals",
            "extended_cometric_steps", "trapezoid_weights", "bordered_extended_cometric", "position_gradient",
-           "euler_lagrange_acceleration",
+           "euler_lagrange_acceleration", "elastic_gram_matrix", "elastic_euler_lagrange_acceleration",
            "dense_horizontal_projection", "brute_force_meets"]
 
 
@@ -110,6 +110,36 @@ def euler_lagrange_acceleration(c, u, closed=True, eps=1e-6):
     dM_u = (momentum(c + eps * u, u, closed=closed) - momentum(c - eps * u, u, closed=closed)) / (2 * eps)
     acc = np.linalg.pinv(dense_momentum_matrix(c, closed)) @ (grad - dM_u)
     w = np.full(len(c), 1.0 / len(c)) if closed else trapezoid_weights(len(c))
+    return acc - w @ acc
+
+
+def elastic_gram_matrix(c, a, b, closed=True, scale_invariant=True, flat=0.0):
+    """The ``(n d, n d)`` matrix of :math:`G^{a,b}_c` on vertex velocities (flattened ``(n, d)``), from the metric's
+    value on pairs of basis vectors (:func:`curvelib.elastic.elastic_metric_value`, nothing else of that module)."""
+    from ..elastic import elastic_metric_value
+
+    n, d = c.shape
+    basis = np.eye(n * d).reshape(n * d, n, d)
+    return np.array([[elastic_metric_value(c, h, k, a, b, closed, scale_invariant, flat) for k in basis]
+                     for h in basis])
+
+
+def elastic_euler_lagrange_acceleration(c, u, a, b, closed=True, scale_invariant=True, flat=0.0, eps=1e-6):
+    """The geodesic acceleration of :math:`G^{a,b}` from :math:`E = G_c(u, u)/2` alone: the dense Gram matrix
+    (:func:`elastic_gram_matrix`), central differences of ``E`` in ``c`` and of the momentum ``Gram(c) u`` along ``u``,
+    the Moore-Penrose pseudo-inverse; moved to the translation section by a constant."""
+    from ..elastic import elastic_metric_value
+
+    n, d = c.shape
+    grad = position_gradient(lambda x: 0.5 * elastic_metric_value(x, u, u, a, b, closed, scale_invariant, flat), c, eps)
+
+    def moment(x):
+        return elastic_gram_matrix(x, a, b, closed, scale_invariant, flat) @ u.ravel()
+
+    dM_u = (moment(c + eps * u) - moment(c - eps * u)) / (2 * eps)
+    acc = (np.linalg.pinv(elastic_gram_matrix(c, a, b, closed, scale_invariant, flat)) @ (grad.ravel() - dM_u))
+    acc = acc.reshape(n, d)
+    w = np.full(n, 1.0 / n) if closed else trapezoid_weights(n)
     return acc - w @ acc
 
 
