@@ -118,3 +118,46 @@ def test_bad_parameters_are_refused(rng):
     with pytest.raises(TypeError, match="scale_invariant"):
         cl.momentum(c, c, scale_invariant="yes")
     assert el.family(None, None, True) is None and el.family(None, None, False) == (1.0, 1.0)
+
+
+def test_the_total_geodesy_controls_solve_their_own_equations(rng):
+    """The two negative controls of curvelib.verification.total_geodesy are geodesics of their metrics: the flat term
+    through curvelib.elastic and the L^2 term through its own banded equation, both against central differences of
+    their energies (so that their leaving the polygons is the metric's doing, not a wrong equation)."""
+    from curvelib.elastic import elastic_metric_value
+    from curvelib.verification import total_geodesy as tg
+
+    c = dense.random_polygon(rng, 6, 2, mean_zero=False)
+    u = rng.normal(size=(6, 2))
+    flat = cl.elastic.elastic_acceleration(c, u, 0.8, 1.2, True, True, 0.7)
+    np.testing.assert_allclose(flat, dense.elastic_euler_lagrange_acceleration(c, u, 0.8, 1.2, True, True, 0.7),
+                               atol=2e-7 * np.abs(flat).max())
+
+    def with_l2(x, h, k):
+        ell = np.linalg.norm(np.roll(x, -1, axis=0) - x, axis=1)
+        return elastic_metric_value(x, h, k, 0.8, 1.2, True, False) + 0.5 * float(
+            h.ravel() @ np.kron(tg._mass(ell, True, len(x)), np.eye(2)) @ k.ravel())
+
+    l2 = tg._l2_acceleration(c, u, 0.8, 1.2, True, 0.5)
+    reference = dense.lagrangian_acceleration(with_l2, c, u, True)
+    np.testing.assert_allclose(l2 - l2.mean(axis=0), reference, atol=2e-7 * np.abs(reference).max())
+
+
+@pytest.mark.parametrize("d", [2, 3])
+def test_polygons_stay_polygons_for_every_member_and_the_controls_leave(rng, d):
+    """The total-geodesy experiment (curvelib.verification.total_geodesy): every (a, b), scaled or not, stays on the
+    coarse polygons to round-off under unequal cuts; the flat control leaves under unequal cuts and stays under equal
+    ones; the L^2 control leaves under both."""
+    from curvelib.verification import total_geodesy as tg
+
+    k = 6
+    c = dense.random_polygon(rng, k, d)
+    u = 0.4 * rng.normal(size=(k, d))
+    for a, b in ((1.0, 1.0), (0.5, 1.0), (2.0, 0.7)):
+        for scale_invariant in (True, False):
+            found = tg.deviation(c, u, a, b, scale_invariant=scale_invariant, samples=6)
+            assert found.position < 1e-13 and found.momentum < 1e-12, (a, b, scale_invariant, found)
+    assert tg.deviation(c, u, 1.0, 1.0, flat=1.0, samples=6).position > 1e-5
+    assert tg.deviation(c, u, 1.0, 1.0, flat=1.0, cuts=tg.EQUAL, samples=6).position < 1e-13
+    for cuts in (tg.CUTS, tg.EQUAL):
+        assert tg.deviation(c, u, 1.0, 1.0, scale_invariant=False, l2=1.0, cuts=cuts, samples=6).position > 1e-5

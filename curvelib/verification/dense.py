@@ -17,7 +17,7 @@ from ..operators import edge_lengths, tail_sums
 __all__ = ["random_polygon", "random_open_polygon", "difference_matrix", "dense_d_s", "dense_momentum_matrix",
            "dense_cometric_weights", "lstsq_inverse", "mass_matrix", "hamiltonian_hessian", "penrose_residuals",
            "extended_cometric_steps", "trapezoid_weights", "bordered_extended_cometric", "position_gradient",
-           "euler_lagrange_acceleration", "elastic_gram_matrix", "elastic_euler_lagrange_acceleration",
+           "euler_lagrange_acceleration", "gram_matrix", "lagrangian_acceleration", "elastic_euler_lagrange_acceleration",
            "dense_horizontal_projection", "brute_force_meets"]
 
 
@@ -113,34 +113,33 @@ def euler_lagrange_acceleration(c, u, closed=True, eps=1e-6):
     return acc - w @ acc
 
 
-def elastic_gram_matrix(c, a, b, closed=True, scale_invariant=True, flat=0.0):
-    """The ``(n d, n d)`` matrix of :math:`G^{a,b}_c` on vertex velocities (flattened ``(n, d)``), from the metric's
-    value on pairs of basis vectors (:func:`curvelib.elastic.elastic_metric_value`, nothing else of that module)."""
-    from ..elastic import elastic_metric_value
-
+def gram_matrix(metric, c):
+    """The ``(n d, n d)`` matrix of a metric ``metric(c, h, k)`` on vertex velocities (flattened ``(n, d)``), from its
+    values on pairs of basis vectors."""
     n, d = c.shape
     basis = np.eye(n * d).reshape(n * d, n, d)
-    return np.array([[elastic_metric_value(c, h, k, a, b, closed, scale_invariant, flat) for k in basis]
-                     for h in basis])
+    return np.array([[metric(c, h, k) for k in basis] for h in basis])
+
+
+def lagrangian_acceleration(metric, c, u, closed=True, eps=1e-6):
+    """The geodesic acceleration of a metric ``metric(c, h, k)`` from :math:`E = G_c(u, u)/2` alone: the dense Gram
+    matrix (:func:`gram_matrix`), central differences of ``E`` in ``c`` and of the momentum ``Gram(c) u`` along
+    ``u``, the Moore-Penrose pseudo-inverse; moved to the translation section by a constant."""
+    n, d = c.shape
+    grad = position_gradient(lambda x: 0.5 * metric(x, u, u), c, eps)
+    dM_u = (gram_matrix(metric, c + eps * u) @ u.ravel() - gram_matrix(metric, c - eps * u) @ u.ravel()) / (2 * eps)
+    acc = (np.linalg.pinv(gram_matrix(metric, c)) @ (grad.ravel() - dM_u)).reshape(n, d)
+    w = np.full(n, 1.0 / n) if closed else trapezoid_weights(n)
+    return acc - w @ acc
 
 
 def elastic_euler_lagrange_acceleration(c, u, a, b, closed=True, scale_invariant=True, flat=0.0, eps=1e-6):
-    """The geodesic acceleration of :math:`G^{a,b}` from :math:`E = G_c(u, u)/2` alone: the dense Gram matrix
-    (:func:`elastic_gram_matrix`), central differences of ``E`` in ``c`` and of the momentum ``Gram(c) u`` along ``u``,
-    the Moore-Penrose pseudo-inverse; moved to the translation section by a constant."""
+    """:func:`lagrangian_acceleration` of :math:`G^{a,b}` (its value from :func:`curvelib.elastic.elastic_metric_value`,
+    nothing else of that module)."""
     from ..elastic import elastic_metric_value
 
-    n, d = c.shape
-    grad = position_gradient(lambda x: 0.5 * elastic_metric_value(x, u, u, a, b, closed, scale_invariant, flat), c, eps)
-
-    def moment(x):
-        return elastic_gram_matrix(x, a, b, closed, scale_invariant, flat) @ u.ravel()
-
-    dM_u = (moment(c + eps * u) - moment(c - eps * u)) / (2 * eps)
-    acc = (np.linalg.pinv(elastic_gram_matrix(c, a, b, closed, scale_invariant, flat)) @ (grad.ravel() - dM_u))
-    acc = acc.reshape(n, d)
-    w = np.full(n, 1.0 / n) if closed else trapezoid_weights(n)
-    return acc - w @ acc
+    return lagrangian_acceleration(lambda x, h, k: elastic_metric_value(x, h, k, a, b, closed, scale_invariant, flat),
+                                   c, u, closed, eps)
 
 
 def dense_horizontal_projection(c, u, closed=True):
