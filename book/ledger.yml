@@ -13,6 +13,22 @@
 #
 # `python -m curvelib.verification [--mutants]` runs it; book/ledger.ipynb renders it.
 rows:
+  - paper: [Section 1 (elastic family)]
+    own: true
+    statement: 'the elastic metrics $G^{a,b}$ on polygons in $\mathbb R^d$: a sum over the edges, and its geodesic equation is the Euler-Lagrange equation of its energy'
+    check: elastic_family
+    tests: [tests/test_elastic.py::test_the_acceleration_is_the_euler_lagrange_equation,
+            tests/test_elastic.py::test_a_equal_b_is_the_papers_metric_and_the_unscaled_one]
+    chapter: elastic_family
+    mutants: [elastic-tangent-normal-swapped, elastic-length-rate-dropped]
+  - paper: [Section 1 (totally geodesic, beyond the paper)]
+    own: true
+    statement: 'geodesics of every $G^{a,b}$ (scaled or not, in the plane and in space) from polygons stay polygons, also reparametrized piecewise linearly; a non-invariant and a zeroth-order control leave'
+    check: elastic_total_geodesy
+    tests: [tests/test_elastic.py::test_polygons_stay_polygons_for_every_member_and_the_controls_leave,
+            tests/test_elastic.py::test_the_total_geodesy_controls_solve_their_own_equations]
+    chapter: elastic_family
+    mutants: [total-geodesy-cuts-equal, elastic-tangent-normal-swapped]
   - paper: [Lemma 2.7, Lemma 3.2]
     statement: '$D_s^{-1}$ inverts $D_s$ between the mean-zero spaces (discrete form)'
     check: operators

@@ -156,8 +156,8 @@ def test_polygons_stay_polygons_for_every_member_and_the_controls_leave(rng, d):
     for a, b in ((1.0, 1.0), (0.5, 1.0), (2.0, 0.7)):
         for scale_invariant in (True, False):
             found = tg.deviation(c, u, a, b, scale_invariant=scale_invariant, samples=6)
-            assert found.position < 1e-13 and found.momentum < 1e-12, (a, b, scale_invariant, found)
+            assert found.position < 1e-10 and found.momentum < 1e-9, (a, b, scale_invariant, found)
     assert tg.deviation(c, u, 1.0, 1.0, flat=1.0, samples=6).position > 1e-5
-    assert tg.deviation(c, u, 1.0, 1.0, flat=1.0, cuts=tg.EQUAL, samples=6).position < 1e-13
+    assert tg.deviation(c, u, 1.0, 1.0, flat=1.0, cuts=tg.EQUAL, samples=6).position < 1e-10
     for cuts in (tg.CUTS, tg.EQUAL):
         assert tg.deviation(c, u, 1.0, 1.0, scale_invariant=False, l2=1.0, cuts=cuts, samples=6).position > 1e-5

@@ -188,6 +188,16 @@ MUTANTS = [
     Mutant("sweep-kernel-one-flip-short", "the compiled sweep modulo rotations rebuilds its best pattern one flip short",
            "_compiled.py", "        for c in range(best_k + 1):\n            signs[j, best_order[c]]",
            "        for c in range(best_k):\n            signs[j, best_order[c]]"),
+    # the elastic family (curvelib/elastic.py) and the total-geodesy experiment
+    Mutant("elastic-tangent-normal-swapped", "the elastic weights with a and b exchanged in the rank-one term (the "
+           "tangential part weighted by b^2 - a^2 more)", "elastic.py",
+           "((a * a - b * b) / ell)[:, None, None]", "((b * b - a * a) / ell)[:, None, None]"),
+    Mutant("elastic-length-rate-dropped", "the scaled elastic geodesic equation without the term of the length's rate "
+           "of change", "elastic.py",
+           "rhs = rhs + (rate / length) * p - (lagrangian / length) * v", "rhs = rhs - (lagrangian / length) * v"),
+    Mutant("total-geodesy-cuts-equal", "the total-geodesy experiment cuts every edge into equal pieces (where any "
+           "first-order metric stays by symmetry: the experiment cannot tell invariance)", "verification/total_geodesy.py",
+           "CUTS = (0.17, 0.45, 0.8)", "CUTS = (0.25, 0.5, 0.75)"),
     # shape space (curvelib/planar/matching.py, shape_space.py and their compiled loops)
     Mutant("column-sums-unsquared", "the columns' sums of the matching add the cell weights W instead of W^2 (the "
            "Cauchy-Schwarz value of a column)", "planar/_compiled_matching.py",

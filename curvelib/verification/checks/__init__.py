@@ -11,12 +11,12 @@ Theorem 2.8), so that a wrong formula changes the status: ``python -m curvelib.v
 --mutants`` shows which deliberate bugs each check catches.  A deviation that is not a finite number
 (a solver that returned NaN) fails its check (:func:`largest`).
 
-The checks live in one module per part of the paper (:mod:`.curves` for Sections 2 and 3,
-:mod:`.section4` to :mod:`.section7`, :mod:`.appendix_b`); :data:`CHECKS` is their registry, by the
-names the ledger's data (``book/ledger.yml``) uses.
+The checks live in one module per part of the paper (:mod:`.section1` for the introduction's belief, :mod:`.curves`
+for Sections 2 and 3, :mod:`.section4` to :mod:`.section7`, :mod:`.appendix_b`); :data:`CHECKS` is their registry,
+by the names the ledger's data (``book/ledger.yml``) uses.
 """
 
-from . import appendix_b, curves, section4, section5, section6, section7
+from . import appendix_b, curves, section1, section4, section5, section6, section7
 from ._common import Check, largest
 from .curves import random_smooth_data, smooth_geodesic_residual
 from .section4 import open_geodesic_deviations, rotation_deviations
@@ -28,6 +28,9 @@ __all__ = ["Check", "CHECKS", "largest", "random_smooth_data", "smooth_geodesic_
 
 #: The checks by the names of ``book/ledger.yml``, part by part of the paper.
 CHECKS = {
+    # Section 1 (the book's own: the metrics the paper's belief names)
+    "elastic_family": section1.check_elastic_family,
+    "elastic_total_geodesy": section1.check_elastic_total_geodesy,
     # Sections 2 and 3
     "operators": curves.check_operators,
     "metric": curves.check_metric,
