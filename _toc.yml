@@ -23,6 +23,10 @@ parts:
     chapters:
       - file: book/kernels
       - file: book/lddmm
+  - caption: Beyond the paper (Section 1)
+    numbered: 1
+    chapters:
+      - file: book/elastic_family
   - caption: Shape analysis (beyond the paper)
     numbered: 1
     chapters:

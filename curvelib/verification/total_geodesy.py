@@ -47,6 +47,8 @@ class Deviation(NamedTuple):
     position: float        # max over times and cut points of |c_cut - c_coarse(share)| / length
     momentum: float        # max over times of max |alpha at cuts| / max |alpha at coarse vertices| (NaN with l2)
     energy_drift: float    # relative change of the energy (the integration's own check)
+    times: np.ndarray = None       # the sample times
+    positions: np.ndarray = None   # the position deviation at each
 
 
 def subdivided(c, u, cuts=CUTS, closed=True):
@@ -136,7 +138,7 @@ def deviation(c, u, a, b, *, closed=True, scale_invariant=True, flat=0.0, l2=0.0
         raise RuntimeError(f"the geodesic of the subdivided polygon stopped: {run.message}")
     per_edge = len(shares)
     cut_rows = np.setdiff1d(np.arange(n), coarse)
-    position, momentum, energies = 0.0, 0.0, []
+    momentum, energies, positions = 0.0, [], []
 
     for y in run.y.T:
         x, v = y[:n * d].reshape(n, d), y[n * d:].reshape(n, d)
@@ -145,7 +147,7 @@ def deviation(c, u, a, b, *, closed=True, scale_invariant=True, flat=0.0, l2=0.0
         expected = np.concatenate([(1 - s) * x[start] + s * x[end] for s in shares[1:]])
         actual = np.concatenate([x[start + m] for m in range(1, per_edge)])
         length = np.linalg.norm(np.diff(np.vstack([x, x[:1]]) if closed else x, axis=0), axis=1).sum()
-        position = max(position, float(np.abs(actual - expected).max() / length))
+        positions.append(float(np.abs(actual - expected).max() / length))
         alpha = elastic_momentum(x, v, a, b, closed, scale_invariant, flat)
         momentum = np.nan if l2 else max(momentum, float(np.abs(alpha[cut_rows]).max() / np.abs(alpha[coarse]).max()))
         energy = elastic_metric_value(x, v, v, a, b, closed, scale_invariant, flat)
@@ -153,4 +155,4 @@ def deviation(c, u, a, b, *, closed=True, scale_invariant=True, flat=0.0, l2=0.0
             ell = np.linalg.norm(np.diff(np.vstack([x, x[:1]]) if closed else x, axis=0), axis=1)
             energy += l2 * float(v.ravel() @ np.kron(_mass(ell, closed, n), np.eye(d)) @ v.ravel())
         energies.append(energy)
-    return Deviation(position, momentum, float(np.ptp(energies) / energies[0]))
+    return Deviation(max(positions), momentum, float(np.ptp(energies) / energies[0]), times, np.array(positions))
