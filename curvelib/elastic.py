@@ -46,10 +46,11 @@ from __future__ import annotations
 import numpy as np
 
 from . import _kernels as kern
+from ._compiled_elastic import family_acceleration
 from ._validation import as_positive_scalar, check_bool
 
-__all__ = ["family", "elastic_weights", "elastic_metric_value", "elastic_momentum", "elastic_velocity", "elastic_acceleration",
-           "check_elastic"]
+__all__ = ["family", "elastic_weights", "elastic_metric_value", "elastic_momentum", "elastic_velocity",
+           "elastic_acceleration", "elastic_acceleration_reference", "check_elastic"]
 
 
 def family(a, b, scale_invariant):
@@ -157,7 +158,16 @@ def elastic_velocity(c, alpha, a, b, closed, scale_invariant, flat=0.0):
 
 def elastic_acceleration(c, u, a, b, closed, scale_invariant, flat=0.0):
     r"""The acceleration ``(n, d)`` (translation section) of the geodesic of :math:`G^{a,b}` through ``c`` with velocity
-    ``u`` (module docstring), O(n)."""
+    ``u`` (module docstring), O(n): the compiled kernel :func:`curvelib._compiled_elastic.family_acceleration`."""
+    out = np.empty(c.shape)
+    family_acceleration(np.ascontiguousarray(c, dtype=float), np.ascontiguousarray(u, dtype=float), float(a),
+                        float(b), bool(closed), bool(scale_invariant), float(flat), out)
+    return out
+
+
+def elastic_acceleration_reference(c, u, a, b, closed, scale_invariant, flat=0.0):
+    r"""The acceleration of :func:`elastic_acceleration` in numpy, the weights as ``d x d`` matrices and inverted by
+    ``numpy.linalg.inv`` (the compiled kernel's reference)."""
     e, w = _edges(c, closed), _edges(u, closed)
     M, ell, v = _weights(e, a, b, flat)
     ew = np.einsum("id,id->i", e, w)

@@ -161,3 +161,17 @@ def test_polygons_stay_polygons_for_every_member_and_the_controls_leave(rng, d):
     assert tg.deviation(c, u, 1.0, 1.0, flat=1.0, cuts=tg.EQUAL, samples=6).position < 1e-10
     for cuts in (tg.CUTS, tg.EQUAL):
         assert tg.deviation(c, u, 1.0, 1.0, scale_invariant=False, l2=1.0, cuts=cuts, samples=6).position > 1e-5
+
+
+@pytest.mark.parametrize("closed", [True, False])
+@pytest.mark.parametrize("d", [2, 3])
+def test_the_compiled_acceleration_is_its_numpy_reference(rng, closed, d):
+    """curvelib._compiled_elastic (inverse weights in closed form) against curvelib.elastic's numpy reference (d x d
+    matrices inverted by numpy), with and without the scale factor and the flat control's term."""
+    c = polygon(rng, 9, d, closed)
+    u = rng.normal(size=(9, d))
+    for scale_invariant in (True, False):
+        for flat in (0.0, 0.7):
+            compiled = el.elastic_acceleration(c, u, 0.6, 1.3, closed, scale_invariant, flat)
+            reference = el.elastic_acceleration_reference(c, u, 0.6, 1.3, closed, scale_invariant, flat)
+            np.testing.assert_allclose(compiled, reference, atol=1e-13 * np.abs(reference).max())

@@ -192,9 +192,9 @@ MUTANTS = [
     Mutant("elastic-tangent-normal-swapped", "the elastic weights with a and b exchanged in the rank-one term (the "
            "tangential part weighted by b^2 - a^2 more)", "elastic.py",
            "((a * a - b * b) / ell)[:, None, None]", "((b * b - a * a) / ell)[:, None, None]"),
-    Mutant("elastic-length-rate-dropped", "the scaled elastic geodesic equation without the term of the length's rate "
-           "of change", "elastic.py",
-           "rhs = rhs + (rate / length) * p - (lagrangian / length) * v", "rhs = rhs - (lagrangian / length) * v"),
+    Mutant("elastic-length-rate-dropped", "the compiled scaled elastic geodesic equation without the term of the "
+           "length's rate of change", "_compiled_elastic.py",
+           "r[k] += rate / length * p - energy / length * v", "r[k] += -energy / length * v"),
     Mutant("total-geodesy-cuts-equal", "the total-geodesy experiment cuts every edge into equal pieces (where any "
            "first-order metric stays by symmetry: the experiment cannot tell invariance)", "verification/total_geodesy.py",
            "CUTS = (0.17, 0.45, 0.8)", "CUTS = (0.25, 0.5, 0.75)"),
@@ -496,6 +496,8 @@ def compile_kernels():
         cl.distance(c1, c2[:12], closed=closed, modulo_rotations=True, modulo_reparametrization=True)
     cl.distance(c1, c2, closed=False)
     cl.planar.planar_distance(c1, c2, closed=False)
+    for closed in (True, False):                                    # the elastic family's kernel
+        cl.geodesic_acceleration(c1, c2, closed=closed, a=1.0, b=0.5)
     Y1, Y2 = (np.linalg.qr(c)[0] for c in (c1, c2))
     logs = stiefel.frame_logs((Y1.T @ Y2)[None])
     stiefel.stiefel_log(Y1, Y2, hint=(logs.phi[0], logs.ku[0], logs.kv[0]))
