@@ -109,6 +109,27 @@ def bench_acceleration(sizes):
           " input validation, the (n, d) -> (d, n) copies and fresh buffers)")
 
 
+def bench_family_acceleration(sizes):
+    print("\n## geodesic_acceleration of the elastic family G^(a,b) (curvelib.elastic, compiled), d = 2")
+    print("the public call for the paper's metric (Theorem 4.8), for a = b = 1 through the family's kernel and for a "
+          "generic member, beside the numpy transcription of Theorem 4.8; ratios to that transcription")
+    print(f"{'n':>9} {'Theorem 4.8 ms':>15} {'a = b = 1 ms':>13} {'a = 2, b = 0.7 ms':>18} {'numpy ms':>9} "
+          f"{'numpy / a=b':>12} {'numpy / generic':>16} {'generic / Thm 4.8':>18}")
+    rows = []
+    for n in sizes:
+        c, u = smooth_curve(n)
+        rep = 5 if n >= 10**6 else 15
+        t_paper = median_time(lambda: cl.geodesic_acceleration(c, u), repeat=rep)
+        t_equal = median_time(lambda: cl.geodesic_acceleration(c, u, a=1.0, b=1.0), repeat=rep)
+        t_generic = median_time(lambda: cl.geodesic_acceleration(c, u, a=2.0, b=0.7), repeat=rep)
+        t_base = median_time(lambda: baseline_acceleration(c, u), repeat=rep)
+        rows.append((n, t_generic))
+        print(f"{n:>9} {1e3 * t_paper:>15.2f} {1e3 * t_equal:>13.2f} {1e3 * t_generic:>18.2f} {1e3 * t_base:>9.2f} "
+              f"{t_base / t_equal:>12.1f} {t_base / t_generic:>16.1f} {t_generic / t_paper:>18.2f}")
+    ns, tg = np.array(rows).T
+    print(f"fitted exponent of the family's public call: p = {np.polyfit(np.log(ns), np.log(tg), 1)[0]:.3f}")
+
+
 def bench_open_acceleration(n):
     print("\n## geodesic_acceleration for open polygons (Remark 4.4) beside closed ones, d = 2")
     c, u = smooth_curve(n)
@@ -545,6 +566,7 @@ def main():
     print("# curvelib benchmarks (median of repetitions; this machine)")
     bench_acceleration(sizes)
     bench_open_acceleration(sizes[-1])
+    bench_family_acceleration(sizes)
     bench_velocity()
     bench_rotations()
     bench_shoot(10**4 if args.quick else 10**5)

@@ -21,78 +21,86 @@ __all__ = ["family_acceleration"]
 @numba.njit(cache=True, error_model="numpy", nogil=True)
 def family_acceleration(c, u, a, b, closed, scale_invariant, flat, out):
     """Fill ``out`` (``(n, d)``) with the acceleration of :mod:`curvelib.elastic` at ``c``, ``u`` (``(n, d)`` each,
-    C-ordered); returns the shortest edge length (for the caller's collapse check)."""
+    C-ordered); returns the shortest edge length (for the caller's collapse check).  ``out`` holds the edge
+    accelerations first, then their running sum in place."""
     n, d = c.shape
     m = n if closed else n - 1
-    e = np.empty((m, d))
-    w = np.empty((m, d))
     ell = np.empty(m)
     length, energy, rate, shortest = 0.0, 0.0, 0.0, np.inf
     for i in range(m):
         j = i + 1 if i + 1 < n else 0
         s, ew, ww = 0.0, 0.0, 0.0
         for k in range(d):
-            e[i, k] = c[j, k] - c[i, k]
-            w[i, k] = u[j, k] - u[i, k]
-            s += e[i, k] * e[i, k]
-            ew += e[i, k] * w[i, k]
-            ww += w[i, k] * w[i, k]
+            ek, wk = c[j, k] - c[i, k], u[j, k] - u[i, k]
+            s += ek * ek
+            ew += ek * wk
+            ww += wk * wk
         ell[i] = math.sqrt(s)
         shortest = min(shortest, ell[i])
         length += ell[i]
-        rate += ew / ell[i]
+        inv = 1.0 / ell[i]
+        rate += ew * inv
         # 2 L_i = w^T M w = alpha_t (w.v)^2 + alpha_n (|w|^2 - (w.v)^2)
-        wv2 = ew * ew / s
-        energy += 0.5 * ((a * a / ell[i] + flat) * wv2 + (b * b / ell[i] + flat) * (ww - wv2))
-    wdot = np.empty((m, d))
+        wv2 = ew * ew * inv * inv
+        energy += 0.5 * ((a * a * inv + flat) * wv2 + (b * b * inv + flat) * (ww - wv2))
+    if not shortest > 0.0:                                       # a collapsed edge: the caller says which
+        out[:, :] = np.nan
+        return shortest
     A = np.zeros((d, d))
     R = np.zeros(d)
     k2 = a * a - b * b
-    r = np.empty(d)
+    e, w, r, v = np.empty(d), np.empty(d), np.empty(d), np.empty(d)
     for i in range(m):
-        li = ell[i]
-        l3, l5 = li * li * li, li * li * li * li * li
+        j = i + 1 if i + 1 < n else 0
+        inv = 1.0 / ell[i]                                       # reciprocals: one division per edge and factor
+        inv3 = inv * inv * inv
         ew, ww = 0.0, 0.0
         for k in range(d):
-            ew += e[i, k] * w[i, k]
-            ww += w[i, k] * w[i, k]
-        at, an = a * a / li + flat, b * b / li + flat
+            e[k], w[k] = c[j, k] - c[i, k], u[j, k] - u[i, k]
+            ew += e[k] * w[k]
+            ww += w[k] * w[k]
+            v[k] = e[k] * inv
+        at, an = a * a * inv + flat, b * b * inv + flat
+        inv_at, inv_an = 1.0 / at, 1.0 / an
+        g = ew * inv3                                            # (e.w) / |e|^3
+        h = ew * ew * inv3 * inv * inv                           # (e.w)^2 / |e|^5
         for k in range(d):
-            dLde = -0.5 * b * b * ww / l3 * e[i, k] + k2 * (ew / l3 * w[i, k] - 1.5 * ew * ew / l5 * e[i, k])
-            mdot = -b * b * ew / l3 * w[i, k] + k2 * (ew / l3 * w[i, k] + ww / l3 * e[i, k] - 3 * ew * ew / l5 * e[i, k])
+            dLde = -0.5 * b * b * ww * inv3 * e[k] + k2 * (g * w[k] - 1.5 * h * e[k])
+            mdot = -b * b * g * w[k] + k2 * (g * w[k] + ww * inv3 * e[k] - 3.0 * h * e[k])
             r[k] = dLde - mdot
         if scale_invariant:
-            wv = ew / li
+            wv = ew * inv
             for k in range(d):
-                v = e[i, k] / li
-                p = at * wv * v + an * (w[i, k] - wv * v)           # M w
-                r[k] += rate / length * p - energy / length * v
+                p = at * wv * v[k] + an * (w[k] - wv * v[k])     # M w
+                r[k] += rate / length * p - energy / length * v[k]
         rv = 0.0
         for k in range(d):
-            rv += r[k] * e[i, k] / li
+            rv += r[k] * v[k]
         for k in range(d):
-            v = e[i, k] / li
-            wdot[i, k] = rv * v / at + (r[k] - rv * v) / an        # M^-1 r
-            R[k] += wdot[i, k]
+            out[i, k] = rv * v[k] * inv_at + (r[k] - rv * v[k]) * inv_an      # M^-1 r
+            R[k] += out[i, k]
             for q in range(d):
-                A[k, q] += (1.0 / at - 1.0 / an) * v * (e[i, q] / li) + (1.0 / an if k == q else 0.0)
+                A[k, q] += (inv_at - inv_an) * v[k] * v[q]
+            A[k, k] += inv_an
     if closed:                                                   # the multiplier: sum of the edge accelerations 0
         lam = np.linalg.solve(A, -R)
         for i in range(m):
+            j = i + 1 if i + 1 < n else 0
+            inv = 1.0 / ell[i]
             lv = 0.0
             for k in range(d):
-                lv += lam[k] * e[i, k] / ell[i]
-            at, an = a * a / ell[i] + flat, b * b / ell[i] + flat
+                v[k] = (c[j, k] - c[i, k]) * inv
+                lv += lam[k] * v[k]
+            inv_at, inv_an = 1.0 / (a * a * inv + flat), 1.0 / (b * b * inv + flat)
             for k in range(d):
-                v = e[i, k] / ell[i]
-                wdot[i, k] += lv * v / at + (lam[k] - lv * v) / an
-    # the vertices: the running sum from vertex 0, then the translation section (mean; trapezoid if open)
+                out[i, k] += lv * v[k] * inv_at + (lam[k] - lv * v[k]) * inv_an
+    # the vertices: the running sum from vertex 0 (in place), then the translation section (mean; trapezoid if open)
     for k in range(d):
-        out[0, k] = 0.0
-    for i in range(1, n):
-        for k in range(d):
-            out[i, k] = out[i - 1, k] + wdot[i - 1, k]
-    for k in range(d):
+        running = 0.0
+        for i in range(n):
+            edge = out[i, k] if i < m else 0.0
+            out[i, k] = running
+            running += edge
         mean = 0.0
         if closed:
             for i in range(n):

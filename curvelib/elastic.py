@@ -156,13 +156,14 @@ def elastic_velocity(c, alpha, a, b, closed, scale_invariant, flat=0.0):
     return _vertices_of_edges(_solve_edges(M, f, closed), closed)
 
 
-def elastic_acceleration(c, u, a, b, closed, scale_invariant, flat=0.0):
+def elastic_acceleration(c, u, a, b, closed, scale_invariant, flat=0.0, shortest=False):
     r"""The acceleration ``(n, d)`` (translation section) of the geodesic of :math:`G^{a,b}` through ``c`` with velocity
-    ``u`` (module docstring), O(n): the compiled kernel :func:`curvelib._compiled_elastic.family_acceleration`."""
-    out = np.empty(c.shape)
-    family_acceleration(np.ascontiguousarray(c, dtype=float), np.ascontiguousarray(u, dtype=float), float(a),
-                        float(b), bool(closed), bool(scale_invariant), float(flat), out)
-    return out
+    ``u`` (module docstring), O(n): the compiled kernel :func:`curvelib._compiled_elastic.family_acceleration`
+    (``shortest``: also its shortest edge)."""
+    out = np.empty(np.shape(c))
+    short = family_acceleration(np.ascontiguousarray(c, dtype=float), np.ascontiguousarray(u, dtype=float), float(a),
+                                float(b), bool(closed), bool(scale_invariant), float(flat), out)
+    return (out, short) if shortest else out
 
 
 def elastic_acceleration_reference(c, u, a, b, closed, scale_invariant, flat=0.0):

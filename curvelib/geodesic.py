@@ -172,8 +172,13 @@ def geodesic_acceleration(c, u, *, closed: bool = True, a=None, b=None, scale_in
     closed = check_closed(closed)
     family = elastic.family(a, b, scale_invariant)
     if family is not None:
-        c = as_polygon(c, closed=closed)
-        return elastic.elastic_acceleration(c, as_vertex_field(u, c.shape, "u"), *family, closed, scale_invariant)
+        # as on the path below: the edge lengths checked on the kernel's own shortest edge, one pass fewer
+        c = as_polygon(c, check_edges=False, closed=closed)
+        acc, shortest = elastic.elastic_acceleration(c, as_vertex_field(u, c.shape, "u"), *family, closed,
+                                                     scale_invariant, shortest=True)
+        if not shortest > 1e-14 * max(float(np.abs(c).max()), 1e-300):
+            as_polygon(c, closed=closed)                         # raises the error that names the edge
+        return acc
     c = as_polygon(c, check_edges=False, closed=closed)
     u = as_vertex_field(u, c.shape, "u")
     scale = float(np.abs(c).max())
