@@ -15,10 +15,10 @@ PACKAGE = Path(cl.__file__).parent
 LAYERS = [
     # 0: private kernels, checks and validated values
     {"_validation", "_kernels", "_compiled", "_integrate", "_segment_sweep", "_pairs", "_routes", "planar._quaternions",
-     "planar._compiled_stiefel", "planar._compiled_matching", "_boundary"},
+     "planar._compiled_stiefel", "planar._compiled_matching", "_compiled_elastic", "_boundary"},
     # 1: the paper's objects on polygons in R^d
     {"operators", "metric", "conservation", "geodesic", "hamiltonian", "rotations", "unscaled", "smooth", "solitons",
-     "examples", "topology", "lddmm", "outlines", "datasets", "datasets.make_cells"},
+     "examples", "topology", "lddmm", "outlines", "datasets", "datasets.make_cells", "elastic"},
     # 2: the planar geometry of Section 7
     {"planar.lift", "planar.sphere", "planar.stiefel", "planar.grassmann", "planar.signs", "planar.exact_geodesic",
      "planar.exact_smooth", "planar.matching"},
@@ -30,7 +30,8 @@ LAYERS = [
     # 5: studies, figures, checks and the package's face
     {"convergence", "plotting", "widgets", "verification", "verification.dense", "verification.checks",
      "verification.ledger", "verification.mutants", "verification.__main__", "verification.stiefel_references",
-     "verification.twins", "verification.matching_reference",
+     "verification.twins", "verification.matching_reference", "verification.total_geodesy",
+     "verification.checks.section1",
      "verification.checks._common", "verification.checks.curves", "verification.checks.section4",
      "verification.checks.section5", "verification.checks.section6", "verification.checks.section7",
      "verification.checks.appendix_b", ""},

@@ -10,7 +10,7 @@ BLOCKS = re.findall(r"```python\n(.*?)```", (Path(__file__).resolve().parents[1]
 # Each example prints the status of what it computed: a geodesic that reached its final time, a
 # Fréchet mean whose iteration converged.  A wrong status (a collapse, an iteration that ran out)
 # or a NaN fails the example.
-EXPECTED = ["completed", "converged", "converged"]
+EXPECTED = ["completed", "converged", "converged", "completed"]
 
 
 def test_every_example_has_an_expectation():
