@@ -89,6 +89,27 @@ def write_results(out, path):
     print(f"majority classes: {out['majority']}; written to {path} in {out['provenance']['total_seconds']:.0f} s")
 
 
+def knn_results(matrices, lines, treatments, seed, samples):
+    """Each matrix's leave-one-out accuracies for the cell line and the treatment with a seeded sample of its entries
+    (``samples`` pairs, the diagonal dropped), and the majority-class rates: ``(results, majority)``."""
+    rng = np.random.default_rng(seed)
+    sample = rng.choice(len(lines), size=(samples, 2))
+    sample = sample[sample[:, 0] != sample[:, 1]]
+    results = {name: {"cell line": accuracy(D, lines), "treatment": accuracy(D, treatments),
+                      "sample": [[int(i), int(j), float(D[i, j])] for i, j in sample]} for name, D in matrices.items()}
+    majority = {"cell line": float(max(np.mean(lines == x) for x in set(lines))),
+                "treatment": float(max(np.mean(treatments == x) for x in set(treatments)))}
+    return results, majority
+
+
+def provenance(command, processes, seconds, start, **more):
+    """The provenance record of a benchmark's JSON: when, which commit and versions, where, the time of each part."""
+    return {"date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"), "commit": git_commit(),
+            "command": command, "curvelib": cl.__version__, "numpy": np.__version__, "machine": platform.platform(),
+            "processes": processes, "seconds": {k: round(v, 1) for k, v in seconds.items()}, **more,
+            "total_seconds": round(time.perf_counter() - start, 1)}
+
+
 def accuracy(D, labels):
     acc, _ = cl.knn_classify(D, labels, k=K)
     return {"accuracy": acc, "standard_error": float(np.sqrt(acc * (1 - acc) / len(labels)))}
@@ -107,15 +128,7 @@ def main():
     t0 = time.perf_counter()
     matrices.update(baselines(polygons))
     seconds["baselines"] = time.perf_counter() - t0
-    rng = np.random.default_rng(20261217)
-    sample = rng.choice(len(polygons), size=(60, 2))
-    sample = sample[sample[:, 0] != sample[:, 1]]
-    results = {}
-    for name, D in matrices.items():
-        results[name] = {"cell line": accuracy(D, lines), "treatment": accuracy(D, treatments),
-                         "sample": [[int(i), int(j), float(D[i, j])] for i, j in sample]}
-    majority = {"cell line": float(max(np.mean(lines == x) for x in set(lines))),
-                "treatment": float(max(np.mean(treatments == x) for x in set(treatments)))}
+    results, majority = knn_results(matrices, lines, treatments, 20261217, 60)
     commit = git_commit()
     out = {
         "what": __doc__.split("\n\n")[2].replace("\n", " ").strip(),

@@ -14,12 +14,10 @@ are written as JSON for the chapter "Shape space", which recomputes a few of the
 from __future__ import annotations
 
 import argparse
-import datetime
-import platform
 import time
 
 import numpy as np
-from cells_knn import accuracy, baselines, git_commit, timed_matrices, write_results
+from cells_knn import baselines, knn_results, provenance, timed_matrices, write_results
 
 import curvelib as cl
 
@@ -43,6 +41,14 @@ def stratified(lines, treatments, per_class):
     return np.array(sorted(picked))
 
 
+def record(doc, per_class, pick, majority, results, provenance):
+    """The JSON of a nearest-neighbour benchmark on the cells ``pick`` (``per_class`` of each class, or all)."""
+    return {"what": doc.split("\n\n")[2].replace("\n", " ").strip(),
+            "parameters": {"cells": len(pick), "per_class": per_class, "indices": pick.tolist(),
+                           "vertices": N_VERTICES, "k": 5, "resample": "arc length, counter-clockwise"},
+            "majority": majority, "results": results, "provenance": provenance}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", default="book/data/shape_space_knn.json")
@@ -56,27 +62,12 @@ def main():
     polygons = [cl.resample(outlines[i], N_VERTICES) for i in pick]
     matrices, seconds = timed_matrices(polygons, VARIANTS, args.processes)
     matrices.update(baselines(polygons))
-    rng = np.random.default_rng(20261217)
-    sample = rng.choice(len(polygons), size=(12, 2))
-    sample = sample[sample[:, 0] != sample[:, 1]]
-    results = {name: {"cell line": accuracy(D, lines), "treatment": accuracy(D, treatments),
-                      "sample": [[int(i), int(j), float(D[i, j])] for i, j in sample]} for name, D in matrices.items()}
-    majority = {"cell line": float(max(np.mean(lines == x) for x in set(lines))),
-                "treatment": float(max(np.mean(treatments == x) for x in set(treatments)))}
+    results, majority = knn_results(matrices, lines, treatments, 20261217, 12)
     pairs = len(polygons) * (len(polygons) - 1) // 2
-    out = {
-        "what": __doc__.split("\n\n")[2].replace("\n", " ").strip(),
-        "parameters": {"cells": len(polygons), "per_class": args.per_class, "indices": pick.tolist(),
-                       "vertices": N_VERTICES, "k": 5, "resample": "arc length, counter-clockwise"},
-        "majority": majority,
-        "results": results,
-        "provenance": {"date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-                       "commit": git_commit(), "command": "python benchmarks/shape_space_knn.py",
-                       "curvelib": cl.__version__, "numpy": np.__version__, "machine": platform.platform(),
-                       "processes": args.processes, "seconds": {k: round(v, 1) for k, v in seconds.items()},
-                       "milliseconds_per_pair": {k: round(1e3 * v * args.processes / pairs, 2) for k, v in seconds.items()},
-                       "total_seconds": round(time.perf_counter() - start, 1)},
-    }
+    out = record(__doc__, args.per_class, pick, majority, results,
+                 provenance("python benchmarks/shape_space_knn.py", args.processes, seconds, start,
+                            milliseconds_per_pair={k: round(1e3 * v * args.processes / pairs, 2)
+                                                   for k, v in seconds.items()}))
     write_results(out, args.out)
 
 

@@ -17,14 +17,12 @@ them; it recomputes a sample of curvelib's entries).
 from __future__ import annotations
 
 import argparse
-import datetime
-import platform
 import time
 from concurrent.futures import ProcessPoolExecutor
 
 import numpy as np
-from cells_knn import accuracy, baselines, git_commit, write_results
-from shape_space_knn import N_VERTICES, stratified
+from cells_knn import baselines, knn_results, provenance, write_results
+from shape_space_knn import N_VERTICES, record, stratified
 from srv_baseline import srv_distance
 
 import curvelib as cl
@@ -76,30 +74,13 @@ def main():
         seconds[name] = time.perf_counter() - t0
         print(f"{name}: {seconds[name]:.0f} s", flush=True)
     matrices.update(baselines(polygons))
-    rng = np.random.default_rng(20261218)
-    sample = rng.choice(len(polygons), size=(12, 2))
-    sample = sample[sample[:, 0] != sample[:, 1]]
-    results = {name: {"cell line": accuracy(D, lines), "treatment": accuracy(D, treatments),
-                      "sample": [[int(i), int(j), float(D[i, j])] for i, j in sample]} for name, D in matrices.items()}
-    majority = {"cell line": float(max(np.mean(lines == x) for x in set(lines))),
-                "treatment": float(max(np.mean(treatments == x) for x in set(treatments)))}
+    results, majority = knn_results(matrices, lines, treatments, 20261218, 12)
     import fdasrsf
 
-    out = {
-        "what": __doc__.split("\n\n")[2].replace("\n", " ").strip(),
-        "parameters": {"cells": len(polygons), "per_class": args.per_class, "indices": pick.tolist(),
-                       "vertices": N_VERTICES, "k": 5, "resample": "arc length, counter-clockwise"},
-        "majority": majority,
-        "results": results,
-        "provenance": {"date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
-                       "commit": git_commit(), "command": "python benchmarks/srv_knn.py",
-                       "curvelib": cl.__version__, "fdasrsf": fdasrsf.__version__, "numpy": np.__version__,
-                       "machine": platform.platform(), "processes": args.processes,
-                       "seconds": {k: round(v, 1) for k, v in seconds.items()},
-                       "milliseconds_per_pair": {k: round(1e3 * v * (args.processes if k == SRV else 1) / pairs, 2)
-                                                 for k, v in seconds.items()},
-                       "total_seconds": round(time.perf_counter() - start, 1)},
-    }
+    out = record(__doc__, args.per_class, pick, majority, results,
+                 provenance("python benchmarks/srv_knn.py", args.processes, seconds, start, fdasrsf=fdasrsf.__version__,
+                            milliseconds_per_pair={k: round(1e3 * v * (args.processes if k == SRV else 1) / pairs, 2)
+                                                   for k, v in seconds.items()}))
     write_results(out, args.out)
 
 
