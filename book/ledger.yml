@@ -29,6 +29,13 @@ rows:
             tests/test_elastic.py::test_the_total_geodesy_controls_solve_their_own_equations]
     chapter: elastic_family
     mutants: [total-geodesy-cuts-equal, elastic-tangent-normal-swapped]
+  - paper: [Section 1 (elastic family, exact open geodesics)]
+    own: true
+    statement: 'between open planar polygons the geodesics of every $G^{a,b}$ are straight in the flat cones of $q = 2a\sqrt{\ell}\,e^{i(b/2a)\theta}$ per edge (a line times a sphere with $1/\ell_c$)'
+    check: elastic_open_geodesics
+    tests: [tests/test_elastic.py::test_exact_open_geodesics_are_the_shot_ones]
+    chapter: elastic_family
+    mutants: [elastic-open-cone-angle-doubled]
   - paper: [Lemma 2.7, Lemma 3.2]
     statement: '$D_s^{-1}$ inverts $D_s$ between the mean-zero spaces (discrete form)'
     check: operators

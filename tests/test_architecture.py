@@ -21,7 +21,7 @@ LAYERS = [
      "examples", "topology", "lddmm", "outlines", "datasets", "datasets.make_cells", "elastic"},
     # 2: the planar geometry of Section 7
     {"planar.lift", "planar.sphere", "planar.stiefel", "planar.grassmann", "planar.signs", "planar.exact_geodesic",
-     "planar.exact_smooth", "planar.matching"},
+     "planar.exact_smooth", "planar.matching", "planar.elastic_open"},
     # 3: the distance routes
     {"planar.solution", "planar.open_curves", "planar.sign_search", "planar.alignment", "planar.exact", "planar",
      "shooting", "planar.shape_space"},

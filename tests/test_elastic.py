@@ -175,3 +175,40 @@ def test_the_compiled_acceleration_is_its_numpy_reference(rng, closed, d):
             compiled = el.elastic_acceleration(c, u, 0.6, 1.3, closed, scale_invariant, flat)
             reference = el.elastic_acceleration_reference(c, u, 0.6, 1.3, closed, scale_invariant, flat)
             np.testing.assert_allclose(compiled, reference, atol=1e-13 * np.abs(reference).max())
+
+
+def test_exact_open_geodesics_are_the_shot_ones(rng):
+    """curvelib.planar.elastic_open_geodesic (flat cones) against curvelib.shoot of the same member: the geodesic shot
+    from the exact path's initial velocity (one-sided differences) ends at the second polygon and its speed is the
+    exact distance; a = b is Section 7's open-curve distance."""
+    from curvelib.planar import elastic_open_geodesic
+
+    c0, c1 = dense.random_open_polygon(rng, 8, 2), dense.random_open_polygon(rng, 8, 2)
+    for scale_invariant in (True, False):
+        plain = cl.distance(c0, c1, closed=False, scale_invariant=scale_invariant)
+        assert elastic_open_geodesic(c0, c1, a=1.0, b=1.0, scale_invariant=scale_invariant).distance == pytest.approx(
+            plain, rel=1e-13)
+        for a, b in ((0.5, 1.0), (2.0, 0.7), (1.0, 1.5)):
+            exact = elastic_open_geodesic(c0, c1, a=a, b=b, scale_invariant=scale_invariant)
+            assert exact.status == "converged"
+            h = 1e-5
+            P = exact.path([0.0, h, 2 * h])
+            u0 = (-3 * P[0] + 4 * P[1] - P[2]) / (2 * h)
+            geo = cl.shoot(P[0], u0, [0.0, 1.0], closed=False, a=a, b=b, scale_invariant=scale_invariant,
+                           rtol=1e-12, atol=1e-14)
+            np.testing.assert_allclose(np.diff(geo.c[-1], axis=0), np.diff(c1, axis=0), atol=1e-8)
+            assert np.sqrt(geo.energy[0]) == pytest.approx(exact.distance, rel=1e-8)
+            ends = exact.path([0.0, 1.0])
+            np.testing.assert_allclose(np.diff(ends[1], axis=0), np.diff(c1, axis=0), atol=1e-13)
+
+
+def test_an_open_geodesic_through_a_collapsed_edge_says_so():
+    """b > 2a: a cone of angle more than 2 pi, where an edge turned by nearly pi is reached through the apex."""
+    from curvelib.planar import elastic_open_geodesic
+
+    c0 = np.array([[0.0, 0.0], [1.0, 0.0], [2.0, 0.1]])
+    c1 = np.array([[0.0, 0.0], [-1.0, 0.05], [0.0, 0.1]])
+    assert elastic_open_geodesic(c0, c1, a=1.0, b=1.0).status == "converged"
+    assert elastic_open_geodesic(c0, c1, a=0.5, b=2.0).status == "collapse"
+    with pytest.raises(ValueError, match="one shape"):
+        elastic_open_geodesic(c0, c1[:2], a=1.0, b=1.0)

@@ -30,6 +30,7 @@ rotations), their table and :func:`planar_distance` in :mod:`.exact`, their resu
 
 from .._routes import EXHAUSTIVE_UP_TO
 from .alignment import distances_to, grassmann_alignment
+from .elastic_open import ElasticOpenGeodesic, elastic_open_geodesic
 from .exact import EXACT_ROUTES, planar_distance
 from .exact_geodesic import PlanarGeodesic, exact_planar_geodesic
 from .exact_smooth import SmoothGeodesic, exact_smooth_geodesic
@@ -39,7 +40,8 @@ from .solution import PlanarDistance
 from .sphere import sphere_coefficients, sphere_log
 from .stiefel import StiefelGeodesic, StiefelLog, frame_distance, stiefel_exp, stiefel_log
 
-__all__ = ["lift", "lift_velocity", "velocity_from_lift", "basic_mapping", "closed_frame", "frame_velocity",
+__all__ = ["elastic_open_geodesic", "ElasticOpenGeodesic",
+           "lift", "lift_velocity", "velocity_from_lift", "basic_mapping", "closed_frame", "frame_velocity",
            "velocity_from_frame", "exact_planar_geodesic", "PlanarGeodesic", "exact_smooth_geodesic", "SmoothGeodesic",
            "sphere_coefficients", "sphere_log", "stiefel_exp", "stiefel_log", "StiefelGeodesic", "StiefelLog",
            "frame_distance", "grassmann_log", "oriented_angles", "planar_distance", "PlanarDistance", "distances_to",

@@ -195,6 +195,9 @@ MUTANTS = [
     Mutant("elastic-length-rate-dropped", "the compiled scaled elastic geodesic equation without the term of the "
            "length's rate of change", "_compiled_elastic.py",
            "r[k] += rate / length * p - energy / length * v", "r[k] += -energy / length * v"),
+    Mutant("elastic-open-cone-angle-doubled", "the exact open geodesics of G^(a,b) develop each edge's cone with "
+           "lambda = b / a instead of b / (2a)", "planar/elastic_open.py", "    lam = b / (2 * a)\n    turn",
+           "    lam = b / a\n    turn"),
     Mutant("total-geodesy-cuts-equal", "the total-geodesy experiment cuts every edge into equal pieces (where any "
            "first-order metric stays by symmetry: the experiment cannot tell invariance)", "verification/total_geodesy.py",
            "CUTS = (0.17, 0.45, 0.8)", "CUTS = (0.25, 0.5, 0.75)"),

@@ -31,6 +31,7 @@ CHECKS = {
     # Section 1 (the book's own: the metrics the paper's belief names)
     "elastic_family": section1.check_elastic_family,
     "elastic_total_geodesy": section1.check_elastic_total_geodesy,
+    "elastic_open_geodesics": section1.check_elastic_open_geodesics,
     # Sections 2 and 3
     "operators": curves.check_operators,
     "metric": curves.check_metric,

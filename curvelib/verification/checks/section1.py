@@ -6,11 +6,13 @@ from __future__ import annotations
 import numpy as np
 
 from ...elastic import elastic_acceleration, elastic_metric_value
+from ...geodesic import shoot
+from ...planar.elastic_open import elastic_open_geodesic
 from ..dense import elastic_euler_lagrange_acceleration, random_open_polygon, random_polygon
 from ..total_geodesy import CUTS, EQUAL, deviation
 from ._common import Check, largest, smallest
 
-__all__ = ["check_elastic_family", "check_elastic_total_geodesy"]
+__all__ = ["check_elastic_family", "check_elastic_total_geodesy", "check_elastic_open_geodesics"]
 
 MEMBERS = ((0.5, 1.0), (2.0, 0.7), (1.0, 1.0))
 
@@ -77,3 +79,27 @@ def check_elastic_total_geodesy():
                         f"({flat_equal:.0e} under equal ones), the L^2 term by {l2:.1e}",
                  "holds" if ok else "fails",
                  details={"flat_unequal": flat_unequal, "flat_equal": flat_equal, "l2": l2})
+
+
+def check_elastic_open_geodesics():
+    """Open planar polygons: the geodesic of G^(a,b) in the developed cones (curvelib.planar.elastic_open) is the one
+    curvelib.shoot integrates from its initial velocity: it ends at the second polygon, at the exact distance's speed."""
+    rng = np.random.default_rng(343)
+    endpoint, speed = 0.0, 0.0
+    for k in range(3):
+        c0, c1 = random_open_polygon(rng, 7, 2), random_open_polygon(rng, 7, 2)
+        for a, b in MEMBERS:
+            for scale_invariant in (True, False):
+                exact = elastic_open_geodesic(c0, c1, a=a, b=b, scale_invariant=scale_invariant)
+                h = 1e-5
+                P = exact.path([0.0, h, 2 * h])
+                geo = shoot(P[0], (-3 * P[0] + 4 * P[1] - P[2]) / (2 * h), [0.0, 1.0], closed=False, a=a, b=b,
+                            scale_invariant=scale_invariant, rtol=1e-12, atol=1e-14)
+                scale = np.abs(np.diff(c1, axis=0)).max()
+                endpoint = largest(endpoint, np.abs(np.diff(geo.c[-1], axis=0) - np.diff(c1, axis=0)).max() / scale)
+                speed = largest(speed, abs(np.sqrt(geo.energy[0]) - exact.distance) / exact.distance)
+    ok = endpoint < 1e-7 and speed < 1e-7
+    return Check(endpoint, f"largest relative miss of the second polygon by the geodesic shot from the exact open "
+                           f"geodesic's initial velocity (3 pairs, 3 members, scaled or not); its speed is the exact "
+                           f"distance to {speed:.0e}",
+                 "holds" if ok else "fails", details={"speed": speed})
