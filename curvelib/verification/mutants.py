@@ -240,7 +240,7 @@ MUTANTS = [
     Mutant("grassmann-distance-frame-halved", "grassmann_distance with sum theta^2 instead of 2 sum theta^2",
            "distances.py", "4 * np.log(r2 / r1) ** 2 + 2 * np.sum(theta**2)", "4 * np.log(r2 / r1) ** 2 + np.sum(theta**2)"),
     Mutant("mean-arithmetic-radius", "the Frechet mean modulo scaling at the arithmetic mean radius, not the geometric",
-           "statistics.py", "r_mu = float(np.exp(np.mean(np.log(r))))", "r_mu = float(np.mean(r))"),
+           "statistics.py", "r_mu = float(np.exp(np.mean(np.log(radii))))", "r_mu = float(np.mean(radii))"),
     Mutant("knn-tie-to-farther", "a tie of the nearest-neighbour vote goes to the label whose neighbours are farther",
            "statistics.py", "key=lambda lab: (-votes[lab][0], votes[lab][1])", "key=lambda lab: (-votes[lab][0], -votes[lab][1])"),
     Mutant("procrustes-skips-last-shift", "the Procrustes baseline never tries the last cyclic shift", "statistics.py",
