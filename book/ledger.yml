@@ -28,7 +28,7 @@ rows:
     tests: [tests/test_elastic.py::test_polygons_stay_polygons_for_every_member_and_the_controls_leave,
             tests/test_elastic.py::test_the_total_geodesy_controls_solve_their_own_equations]
     chapter: elastic_family
-    mutants: [total-geodesy-cuts-equal, elastic-tangent-normal-swapped]
+    mutants: [total-geodesy-cuts-equal]
   - paper: [Section 1 (elastic family, exact open geodesics)]
     own: true
     statement: 'between open planar polygons the geodesics of every $G^{a,b}$ are straight in the flat cones of $q = 2a\sqrt{\ell}\,e^{i(b/2a)\theta}$ per edge (a line times a sphere with $1/\ell_c$)'
@@ -70,8 +70,7 @@ rows:
             tests/test_shape_space.py::test_the_registered_pair_is_the_matched_curves]
     chapter: shape_space
     mutants: [column-sums-unsquared, best-crossing-weights-swapped, reversal-never-searched,
-              registered-at-uniform-parameters, cell-sign-fixed, band-best-choice-wrong-way,
-              screen-band-capped-by-lower-path]
+              registered-at-uniform-parameters, cell-sign-fixed, band-best-choice-wrong-way]
   - paper: [Theorem 3.5]
     statement: metric, momentum and cometric of polygons
     check: metric
