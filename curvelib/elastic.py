@@ -166,21 +166,27 @@ def elastic_acceleration(c, u, a, b, closed, scale_invariant, flat=0.0, shortest
     return (out, short) if shortest else out
 
 
+def edge_forces(e, w, ell, a, b):
+    r""":math:`\partial_eL_i - \dot M_iw_i` (``(edges, d)``) of the unscaled :math:`G^{a,b}` for edges ``e``, their
+    velocities ``w`` and lengths ``ell``, with
+    :math:`L = \frac12(b^2|w|^2/|e| + (a^2 - b^2)(w\cdot e)^2/|e|^3)` (the flat term of the control is free of ``e``)
+    and :math:`\dot e = w`."""
+    ew = np.einsum("id,id->i", e, w)
+    ww = np.einsum("id,id->i", w, w)
+    ell3, ell5 = ell**3, ell**5
+    k = a * a - b * b
+    dLde = (-0.5 * b * b * ww / ell3)[:, None] * e + k * ((ew / ell3)[:, None] * w - (1.5 * ew**2 / ell5)[:, None] * e)
+    Mdot_w = (-b * b * ew / ell3)[:, None] * w + k * ((ew / ell3)[:, None] * w + (ww / ell3)[:, None] * e
+                                                     - (3 * ew**2 / ell5)[:, None] * e)
+    return dLde - Mdot_w
+
+
 def elastic_acceleration_reference(c, u, a, b, closed, scale_invariant, flat=0.0):
     r"""The acceleration of :func:`elastic_acceleration` in numpy, the weights as ``d x d`` matrices and inverted by
     ``numpy.linalg.inv`` (the compiled kernel's reference)."""
     e, w = _edges(c, closed), _edges(u, closed)
     M, ell, v = _weights(e, a, b, flat)
-    ew = np.einsum("id,id->i", e, w)
-    ww = np.einsum("id,id->i", w, w)
-    ell3, ell5 = ell**3, ell**5
-    k = a * a - b * b
-    # dL/de of L = 1/2 (b^2 |w|^2 / |e| + (a^2 - b^2) (w.e)^2 / |e|^3)   (+ 1/2 flat |w|^2, free of e)
-    dLde = (-0.5 * b * b * ww / ell3)[:, None] * e + k * ((ew / ell3)[:, None] * w - (1.5 * ew**2 / ell5)[:, None] * e)
-    # (dM/dt) w with de/dt = w
-    Mdot_w = (-b * b * ew / ell3)[:, None] * w + k * ((ew / ell3)[:, None] * w + (ww / ell3)[:, None] * e
-                                                     - (3 * ew**2 / ell5)[:, None] * e)
-    rhs = dLde - Mdot_w
+    rhs = edge_forces(e, w, ell, a, b)
     if scale_invariant:
         p = np.einsum("ide,ie->id", M, w)
         length, lagrangian = ell.sum(), 0.5 * float(np.einsum("id,id->", w, p))

@@ -88,7 +88,7 @@ def _l2_acceleration(c, u, a, b, closed, l2):
     r"""The geodesic acceleration of the unscaled :math:`G^{a,b} + \varepsilon\int\langle h, k\rangle ds` (the
     zeroth-order control): the Euler-Lagrange equation :math:`\mathbf M\ddot c = \partial_c\mathcal L -
     \dot{\mathbf M}u` with the full (nondegenerate, banded) matrix, solved densely."""
-    from ..elastic import _edges, _transpose_difference, _weights
+    from ..elastic import _edges, _transpose_difference, _weights, edge_forces
 
     n, d = c.shape
     e, w = _edges(c, closed), _edges(u, closed)
@@ -99,14 +99,8 @@ def _l2_acceleration(c, u, a, b, closed, l2):
     D[np.arange(edges), (np.arange(edges) + 1) % n] = 1.0
     big = np.einsum("ji,jab,jk->iakb", D, M, D).reshape(n * d, n * d)
     big += l2 * np.kron(_mass(ell, closed, n), np.eye(d))
-    # the first-order part's forces as in curvelib.elastic (unscaled), the mass term's by hand
-    ew, ww = np.einsum("id,id->i", e, w), np.einsum("id,id->i", w, w)
-    k = a * a - b * b
-    dLde = (-0.5 * b * b * ww / ell**3)[:, None] * e + k * ((ew / ell**3)[:, None] * w
-                                                            - (1.5 * ew**2 / ell**5)[:, None] * e)
-    Mdot_w = (-b * b * ew / ell**3)[:, None] * w + k * ((ew / ell**3)[:, None] * w + (ww / ell**3)[:, None] * e
-                                                       - (3 * ew**2 / ell**5)[:, None] * e)
-    force = _transpose_difference(dLde - Mdot_w, closed)
+    # the first-order part's forces those of curvelib.elastic (unscaled), the mass term's by hand
+    force = _transpose_difference(edge_forces(e, w, ell, a, b), closed)
     ends = np.arange(edges), (np.arange(edges) + 1) % n
     q = (np.einsum("id,id->i", u[ends[0]], u[ends[0]]) + np.einsum("id,id->i", u[ends[0]], u[ends[1]])
          + np.einsum("id,id->i", u[ends[1]], u[ends[1]])) / 3
