@@ -105,8 +105,8 @@ def bench_acceleration(sizes):
     floor = 48 / bw * 1e9
     print(f"memory bandwidth (numpy copy) ~ {bw / 1e9:.1f} GB/s: reading c, u and writing the result "
           f"takes >= {floor:.2f} ns/vertex; the kernel at n = {int(ns[-1])} is {1e9 * tk[-1] / ns[-1] / floor:.0f}x that floor")
-    print("(ratio = baseline / the coordinate-major kernel as used inside shoot, buffers reused; the API column adds\n"
-          " input validation, the (n, d) -> (d, n) copies and fresh buffers)")
+    print("(ratio = baseline / the compiled coordinate-major kernel as used inside shoot, buffers reused; the API "
+          "column adds\n input validation and fresh buffers, the kernel reading and writing transposed views)")
 
 
 def bench_family_acceleration(sizes):

@@ -161,8 +161,10 @@ def elastic_acceleration(c, u, a, b, closed, scale_invariant, flat=0.0, shortest
     ``u`` (module docstring), O(n): the compiled kernel :func:`curvelib._compiled_elastic.family_acceleration`
     (``shortest``: also its shortest edge)."""
     out = np.empty(np.shape(c))
+    edges = len(out) if closed else len(out) - 1
     short = family_acceleration(np.ascontiguousarray(c, dtype=float), np.ascontiguousarray(u, dtype=float), float(a),
-                                float(b), bool(closed), bool(scale_invariant), float(flat), out)
+                                float(b), bool(closed), bool(scale_invariant), float(flat), out,
+                                *(np.empty(edges) for _ in range(3)))
     return (out, short) if shortest else out
 
 

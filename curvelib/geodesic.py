@@ -23,6 +23,7 @@ import numpy as np
 
 from . import _kernels as kern
 from . import elastic
+from ._compiled_geodesic import theorem48_acceleration
 from ._integrate import MAX_NFEV, check_solver_options, check_tolerances, integrate
 from ._validation import as_polygon, as_positive_scalar, as_times, as_vertex_field, check_bool, check_closed, check_edge_lengths
 from .conservation import energy
@@ -33,7 +34,8 @@ _MEAN_RTOL = 1e-10
 
 
 class AccelerationKernel:
-    """The right-hand side of Theorem 4.8 without allocations: the evaluator inside :func:`shoot`.
+    """The right-hand side of Theorem 4.8 without allocations: the evaluator inside :func:`shoot` (the compiled loops of
+    :func:`curvelib._compiled_geodesic.theorem48_acceleration` on buffers allocated once).
 
     For users who integrate the geodesic equation themselves, and for the benchmarks.
     ``AccelerationKernel(d, n)`` allocates every temporary once, so that a solver's many
@@ -59,63 +61,13 @@ class AccelerationKernel:
     def __init__(self, d: int, n: int, closed: bool = True, dtype=float):
         ne = n if closed else n - 1             # number of edges
         self.closed, self.n, self.ne = closed, n, ne
-        self.e, self.du = (np.empty((d, ne), dtype) for _ in range(2))
         self.acc = np.empty((d, n), dtype)
-        self.ell, self.ed, self.dd, self.m, self.tmp, self.inv = (np.empty(ne, dtype) for _ in range(6))
-        self.tv = np.empty(n, dtype)
-        self.weights = kern.section_weights(n, closed)
+        self.ell, self.ed, self.dd = (np.empty(ne, dtype) for _ in range(3))
 
     def __call__(self, c: np.ndarray, u: np.ndarray):
-        d, n = c.shape[0], self.n
-        e, du, ell, ed, dd, m, tmp, inv, acc, tv = (self.e, self.du, self.ell, self.ed, self.dd, self.m, self.tmp,
-                                                     self.inv, self.acc, self.tv)
-        kern.edge_diff_cm(c, e)
-        kern.edge_diff_cm(u, du)
-        # Per-edge scalars |e|^2, <e, du>, |du|^2, accumulated coordinate by coordinate (d is small).
-        np.multiply(e[0], e[0], out=ell)
-        np.multiply(e[0], du[0], out=ed)
-        np.multiply(du[0], du[0], out=dd)
-        for k in range(1, d):
-            np.multiply(e[k], e[k], out=tmp)
-            ell += tmp
-            np.multiply(e[k], du[k], out=tmp)
-            ed += tmp
-            np.multiply(du[k], du[k], out=tmp)
-            dd += tmp
-        np.sqrt(ell, out=ell)
-        length = ell.sum()
-        np.divide(1.0, ell, out=inv)
-        g_cu = np.dot(ed, inv) / length  # G_c(c, u)
-        g_uu = np.dot(dd, inv) / length  # G_c(u, u)
-        # m^i = w^i * ell^i with w the argument of D_s^{-1} pi_0 in Theorem 4.8:
-        # m = (<e,du> du - |du|^2 e / 2) / ell^2.  pi_0 then D_s^{-1} gives
-        # cumsum(m - ell * sum(m) / L) shifted by one and centred.  Open polygons (Remark 4.4):
-        # pi_0 is the identity, D_s^{-1} sums all n - 1 edges, the centroid is trapezoid-weighted.
-        np.multiply(inv, inv, out=inv)
-        ed *= inv
-        dd *= inv
-        dd *= -0.5
-        for k in range(d):
-            np.multiply(ed, du[k], out=m)
-            np.multiply(dd, e[k], out=tmp)
-            m += tmp
-            if self.closed:
-                np.multiply(ell, m.sum() / length, out=tmp)
-                m -= tmp
-            row = acc[k]
-            row[0] = 0.0
-            np.cumsum(m[:n - 1], out=row[1:])
-            row -= np.dot(self.weights, row)
-            np.multiply(u[k], g_cu, out=tv)
-            row += tv
-            np.multiply(c[k], 0.5 * g_uu, out=tv)
-            row -= tv
-        return acc, ell
-
-
-def _acceleration_cm(c: np.ndarray, u: np.ndarray, closed: bool = True) -> tuple[np.ndarray, np.ndarray]:
-    """One evaluation of Theorem 4.8 on ``(d, n)`` arrays with a fresh workspace."""
-    return AccelerationKernel(*c.shape, closed=closed)(c, u)
+        # three passes over the edges, compiled (curvelib._compiled_geodesic): the formula is written there
+        theorem48_acceleration(c, u, self.closed, self.acc, self.ell, self.ed, self.dd)
+        return self.acc, self.ell
 
 
 def _check_mean_zero(x: np.ndarray, name: str, scale: float, closed: bool = True) -> None:
@@ -185,9 +137,12 @@ def geodesic_acceleration(c, u, *, closed: bool = True, a=None, b=None, scale_in
     _check_mean_zero(c, "c", scale, closed)
     # Means below 1e-10 * max(|u|, 1e-4 |c|) count as round-off (e.g. u = pi_1 of a constant).
     _check_mean_zero(u, "u", max(float(np.abs(u).max()), 1e-4 * scale), closed)
-    acc, ell = _acceleration_cm(np.ascontiguousarray(c.T), np.ascontiguousarray(u.T), closed)
+    # the kernel reads and writes transposed views: no copies to and from its coordinate-major layout
+    acc = np.empty(c.shape)
+    ell, ed, dd = (np.empty(len(c) if closed else len(c) - 1) for _ in range(3))
+    theorem48_acceleration(c.T, u.T, closed, acc.T, ell, ed, dd)
     check_edge_lengths(ell, scale, "c", closed)
-    return acc.T.copy()
+    return acc
 
 
 @dataclass

@@ -15,7 +15,7 @@ PACKAGE = Path(cl.__file__).parent
 LAYERS = [
     # 0: private kernels, checks and validated values
     {"_validation", "_kernels", "_compiled", "_integrate", "_segment_sweep", "_pairs", "_routes", "planar._quaternions",
-     "planar._compiled_stiefel", "planar._compiled_matching", "_compiled_elastic", "_boundary"},
+     "planar._compiled_stiefel", "planar._compiled_matching", "_compiled_elastic", "_compiled_geodesic", "_boundary"},
     # 1: the paper's objects on polygons in R^d
     {"operators", "metric", "conservation", "geodesic", "hamiltonian", "rotations", "unscaled", "smooth", "solitons",
      "examples", "topology", "lddmm", "outlines", "datasets", "datasets.make_cells", "elastic"},

@@ -20,6 +20,28 @@ def test_acceleration_is_euler_lagrange(rng, n, d):
     np.testing.assert_allclose(a.mean(axis=0), 0, atol=1e-12)
 
 
+@pytest.mark.parametrize("closed", [True, False])
+def test_the_compiled_kernel_agrees_in_every_layout_and_its_complex_step_is_the_derivative(rng, closed):
+    """One source, three uses: the public call (transposed views of (n, d) arrays) and shoot's coordinate-major
+    buffers give the same numbers; the complex specialisation (shooting's complex-step derivatives) is analytic:
+    Im a(c + i h dc, u + i h du) / h is the central difference of the real kernel in that direction."""
+    from curvelib.geodesic import AccelerationKernel
+
+    for n, d in ((4, 2), (9, 2), (7, 3)):
+        c, u, dc, du = random_polygon(rng, n, d), *rng.normal(size=(3, n, d))
+        c, u, dc, du = (x - cl.centroid(x, closed=closed) for x in (c, u, dc, du))
+        public = cl.geodesic_acceleration(c, u, closed=closed)
+        inside = AccelerationKernel(d, n, closed)(np.ascontiguousarray(c.T), np.ascontiguousarray(u.T))[0]
+        np.testing.assert_array_equal(public, inside.T)
+        h, step = 1e-20, 1e-5
+        complex_kernel = AccelerationKernel(d, n, closed, dtype=complex)
+        derivative = complex_kernel(np.ascontiguousarray((c + 1j * h * dc).T),
+                                    np.ascontiguousarray((u + 1j * h * du).T))[0].imag.T / h
+        central = (cl.geodesic_acceleration(c + step * dc, u + step * du, closed=closed)
+                   - cl.geodesic_acceleration(c - step * dc, u - step * du, closed=closed)) / (2 * step)
+        np.testing.assert_allclose(derivative, central, rtol=0, atol=1e-7 * np.abs(central).max())
+
+
 def test_acceleration_requires_mean_zero(rng):
     c = random_polygon(rng, 5, 2)
     u = cl.pi_1(rng.normal(size=(5, 2)))

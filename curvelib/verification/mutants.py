@@ -54,29 +54,30 @@ class Mutant:
 
 
 MUTANTS = [
-    # Theorem 4.8, term by term (curvelib/geodesic.py: the kernel inside shoot and geodesic_acceleration)
-    Mutant("thm48-Gcu-term", "coefficient 1.1 on G(c, c_t) c_t in Theorem 4.8", "geodesic.py",
-           "np.multiply(u[k], g_cu, out=tv)", "np.multiply(u[k], 1.1 * g_cu, out=tv)"),
-    Mutant("thm48-Guu-term", "coefficient 0.55 instead of 1/2 on G(c_t, c_t) c in Theorem 4.8", "geodesic.py",
-           "np.multiply(c[k], 0.5 * g_uu, out=tv)", "np.multiply(c[k], 0.55 * g_uu, out=tv)"),
-    Mutant("thm48-edu-term", "coefficient 0.9 on <e, du> du / ell^3 in Theorem 4.8", "geodesic.py",
-           "        ed *= inv\n", "        ed *= 0.9 * inv\n"),
-    Mutant("thm48-du2-term", "coefficient 0.45 instead of 1/2 on |du|^2 e / ell^3 in Theorem 4.8", "geodesic.py",
-           "dd *= -0.5", "dd *= -0.45"),
-    Mutant("thm48-no-pi0", "pi_0 dropped before D_s^-1 in Theorem 4.8", "geodesic.py",
-           "np.multiply(ell, m.sum() / length, out=tmp)", "np.multiply(ell, 0.0 * m.sum() / length, out=tmp)"),
-    Mutant("thm48-Ds^-1-off-by-one", "D_s^-1 sums edges j <= i instead of j < i in Theorem 4.8", "geodesic.py",
-           "np.cumsum(m[:n - 1], out=row[1:])", "np.cumsum(m[1:n], out=row[1:])"),
-    Mutant("thm48-1/length", "G(c, u) without its 1/length factor in Theorem 4.8", "geodesic.py",
-           "g_cu = np.dot(ed, inv) / length", "g_cu = np.dot(ed, inv)"),
-    Mutant("acceleration-x1.05", "the whole acceleration scaled by 1.05", "geodesic.py",
-           "        return acc, ell\n", "        acc *= 1.05\n        return acc, ell\n"),
-    Mutant("acceleration-x1.03", "the whole acceleration scaled by 1.03 (3 %)", "geodesic.py",
-           "        return acc, ell\n", "        acc *= 1.03\n        return acc, ell\n"),
+    # Theorem 4.8, term by term (curvelib/_compiled_geodesic.py: the kernel inside shoot and geodesic_acceleration)
+    Mutant("thm48-Gcu-term", "coefficient 1.1 on G(c, c_t) c_t in Theorem 4.8", "_compiled_geodesic.py",
+           "+ g_cu * uk[i]", "+ 1.1 * g_cu * uk[i]"),
+    Mutant("thm48-Guu-term", "coefficient 0.55 instead of 1/2 on G(c_t, c_t) c in Theorem 4.8", "_compiled_geodesic.py",
+           "- 0.5 * g_uu * ck[i]", "- 0.55 * g_uu * ck[i]"),
+    Mutant("thm48-edu-term", "coefficient 0.9 on <e, du> du / ell^3 in Theorem 4.8", "_compiled_geodesic.py",
+           "ed[i] = p * inv * inv", "ed[i] = 0.9 * p * inv * inv"),
+    Mutant("thm48-du2-term", "coefficient 0.45 instead of 1/2 on |du|^2 e / ell^3 in Theorem 4.8", "_compiled_geodesic.py",
+           "dd[i] = -0.5 * q * inv * inv", "dd[i] = -0.45 * q * inv * inv"),
+    Mutant("thm48-no-pi0", "pi_0 dropped before D_s^-1 in Theorem 4.8", "_compiled_geodesic.py",
+           "            share /= length\n", "            share *= 0.0\n"),
+    Mutant("thm48-Ds^-1-off-by-one", "D_s^-1 sums edges j <= i instead of j < i in Theorem 4.8", "_compiled_geodesic.py",
+           "            ak[i] = running\n            running += edge\n", "            running += edge\n            ak[i] = running\n"),
+    Mutant("thm48-1/length", "G(c, u) without its 1/length factor in Theorem 4.8", "_compiled_geodesic.py",
+           "    g_cu /= length ", "    g_cu /= 1.0 "),
+    Mutant("acceleration-x1.05", "the whole acceleration scaled by 1.05", "_compiled_geodesic.py",
+           "ak[i] = ak[i] - mean + g_cu * uk[i] - 0.5 * g_uu * ck[i]",
+           "ak[i] = 1.05 * (ak[i] - mean + g_cu * uk[i] - 0.5 * g_uu * ck[i])"),
+    Mutant("acceleration-x1.03", "the whole acceleration scaled by 1.03 (3 %)", "_compiled_geodesic.py",
+           "ak[i] = ak[i] - mean + g_cu * uk[i] - 0.5 * g_uu * ck[i]",
+           "ak[i] = 1.03 * (ak[i] - mean + g_cu * uk[i] - 0.5 * g_uu * ck[i])"),
     # Remarks 4.3 and 4.4: curves modulo rotations, open curves
-    Mutant("open-pi0-kept", "open polygons keep the closing projection pi_0 in Theorem 4.8", "geodesic.py",
-           "            if self.closed:\n                np.multiply(ell, m.sum() / length, out=tmp)",
-           "            if True:\n                np.multiply(ell, m.sum() / length, out=tmp)"),
+    Mutant("open-pi0-kept", "open polygons keep the closing projection pi_0 in Theorem 4.8", "_compiled_geodesic.py",
+           "        if closed:\n            for i in range(ne):", "        if True:\n            for i in range(ne):"),
     Mutant("open-centroid-vertex-mean", "the open section uses the vertex mean, not the integral over [0, 2 pi]",
            "_kernels.py", "    w[0] = w[-1] = 0.5 / (n - 1)\n", ""),
     Mutant("open-velocity-closing", "the open extended cometric enforces the closing condition", "_kernels.py",
@@ -194,7 +195,7 @@ MUTANTS = [
            "((a * a - b * b) / ell)[:, None, None]", "((b * b - a * a) / ell)[:, None, None]"),
     Mutant("elastic-length-rate-dropped", "the compiled scaled elastic geodesic equation without the term of the "
            "length's rate of change", "_compiled_elastic.py",
-           "r[k] += rate / length * p - energy / length * v", "r[k] += -energy / length * v"),
+           "growth = rate / length ", "growth = 0.0 * rate "),
     Mutant("elastic-open-cone-angle-doubled", "the exact open geodesics of G^(a,b) develop each edge's cone with "
            "lambda = b / a instead of b / (2a)", "planar/elastic_open.py", "    lam = b / (2 * a)\n    turn",
            "    lam = b / a\n    turn"),
@@ -501,6 +502,12 @@ def compile_kernels():
     cl.planar.planar_distance(c1, c2, closed=False)
     for closed in (True, False):                                    # the elastic family's kernel
         cl.geodesic_acceleration(c1, c2, closed=closed, a=1.0, b=0.5)
+    from curvelib.geodesic import AccelerationKernel
+
+    c, u = c1 - c1.mean(0), c2 - c2.mean(0)                         # Theorem 4.8's: each layout and dtype used
+    cl.geodesic_acceleration(c, u)
+    for dtype in (float, complex):
+        AccelerationKernel(2, 16, True, dtype)(np.ascontiguousarray(c.T, dtype), np.ascontiguousarray(u.T, dtype))
     Y1, Y2 = (np.linalg.qr(c)[0] for c in (c1, c2))
     logs = stiefel.frame_logs((Y1.T @ Y2)[None])
     stiefel.stiefel_log(Y1, Y2, hint=(logs.phi[0], logs.ku[0], logs.kv[0]))
