@@ -70,7 +70,7 @@ rows:
             tests/test_shape_space.py::test_the_registered_pair_is_the_matched_curves]
     chapter: shape_space
     mutants: [column-sums-unsquared, best-crossing-weights-swapped, reversal-never-searched,
-              registered-at-uniform-parameters, cell-sign-fixed, band-best-choice-wrong-way]
+              registered-at-uniform-parameters, cell-sign-fixed, band-best-choice-wrong-way, grid-values-short-by-one]
   - paper: [Theorem 3.5]
     statement: metric, momentum and cometric of polygons
     check: metric

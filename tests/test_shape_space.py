@@ -185,6 +185,15 @@ def test_the_compiled_kernels_are_their_references(rng):
         # a run of starts: the same values (its first path within a band wide enough)
         values, _ = cm.screen_starts(C, r, 3, 9, M, paths[3] - 1, 4)
         assert values == pytest.approx([p[0] for p in plain[3:10]], rel=1e-13)
+    # the best angles of the straight paths from every start (the screening's bins) against path_value, also with
+    # as many edges on both sides (the path then runs through corners)
+    for first, second in ((A, B), (B, B[::-1].conj())):
+        for r in (2, 3):
+            k1, k2 = len(first), len(second)
+            expected = [cm.path_value(first, second, np.array([0.0, k1]), np.array([s / r, s / r + k2]), True)[1]
+                        for s in range(r * k2)]
+            gap = (cm.straight_angles(first, second, r) - np.array(expected)) % np.pi
+            assert np.minimum(gap, np.pi - gap).max() < 1e-12
 
 
 def test_the_registered_pair_is_the_matched_curves(rng):

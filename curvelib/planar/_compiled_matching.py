@@ -25,7 +25,7 @@ import numpy as np
 from .._compiled import _argsort
 
 __all__ = ["cell_weights", "path_pieces", "best_angle", "path_value", "straight_angles", "column_sums", "column_value",
-           "band_columns", "band_path", "screen_starts", "polish_columns", "column_path"]
+           "band_columns", "band_path", "screen_starts", "polish_columns", "column_path", "crossings_matching"]
 
 _jit = numba.njit(cache=True, error_model="numpy", nogil=True)
 
@@ -130,14 +130,64 @@ def path_value(A, B, x, y, rotations):
 @_jit
 def straight_angles(A, B, r):
     r"""The best angle (:func:`path_value`) of the straight path from ``(0, s / r)`` to ``(k1, s / r + k2)`` for every
-    start ``0 <= s < r k2`` (``(r k2,)``)."""
+    start ``0 <= s < r k2`` (``(r k2,)``).
+
+    The same pieces and the same sweep over the turning signs as :func:`path_value` with :func:`best_angle`, with
+    what does not depend on the start done once: the arguments of :math:`\bar A_iB_j` are differences of the
+    lifts' arguments, and a straight path's pieces are the merged cuts of two arithmetic progressions (at
+    :math:`t = i/k_1` and :math:`t = (j - y_0)/k_2`), each piece worth :math:`\sqrt{k_1k_2}\,\Delta t`."""
     k1, k2 = A.shape[0], B.shape[0]
     out = np.empty(r * k2)
-    x = np.array([0.0, float(k1)])
-    y = np.empty(2)
+    arg_a = np.empty(k1)
+    arg_b = np.empty(k2)
+    for i in range(k1):
+        arg_a[i] = math.atan2(A[i].imag, A[i].real)
+    for j in range(k2):
+        arg_b[j] = math.atan2(B[j].imag, B[j].real)
+    cap = k1 + k2 + 2
+    w = np.empty(cap, np.complex128)
+    keys = np.empty(cap)
+    order = np.empty(cap, np.int64)
+    scale = math.sqrt(k1 * k2)                                    # sqrt(dx dy) = sqrt(k1 k2) dt on the straight path
     for s in range(r * k2):
-        y[0], y[1] = s / r, s / r + k2
-        out[s] = path_value(A, B, x, y, True)[1]
+        y0 = s / r
+        n = 0
+        t0 = 0.0
+        i_next, j_next = 1, int(math.floor(y0 + 1e-10)) + 1       # the next x- and y-lines that the path meets
+        while t0 < 1.0:
+            tx = i_next / k1
+            ty = (j_next - y0) / k2
+            t1 = min(tx, ty, 1.0)
+            if t1 - t0 > 1e-12:
+                tm = 0.5 * (t0 + t1)
+                i = min(int(math.floor(tm * k1)), k1 - 1)
+                j = int(math.floor(y0 + tm * k2)) % k2
+                z = A[i].conjugate() * B[j] * (scale * (t1 - t0))
+                delta = arg_b[j] - arg_a[i]                       # arg z, folded to (-pi/2, pi/2] with z's sign
+                while delta > 0.5 * math.pi:
+                    delta -= math.pi
+                    z = -z
+                while delta <= -0.5 * math.pi:
+                    delta += math.pi
+                    z = -z
+                w[n] = z
+                keys[n] = 0.5 * math.pi - delta
+                n += 1
+            if tx <= t1:
+                i_next += 1
+            if ty <= t1:
+                j_next += 1
+            t0 = t1
+        _argsort(keys[:n], order[:n])
+        S = 0j
+        for c in range(n):
+            S += w[c]
+        best, best2 = S, S.real * S.real + S.imag * S.imag
+        for k in range(n):
+            S -= 2.0 * w[order[k]]
+            if S.real * S.real + S.imag * S.imag > best2:           # squared moduli: no square root per piece
+                best, best2 = S, S.real * S.real + S.imag * S.imag
+        out[s] = -math.atan2(best.imag, best.real)
     return out
 
 
@@ -155,10 +205,26 @@ def column_sums(W, C):
 def _q(C, i, y):
     r""":math:`Q_i(y) = \int_0^yW_i(\lfloor t\rfloor \bmod k_2)^2dt` (piecewise linear, increasing, any real ``y``)."""
     k2 = C.shape[1] - 1
-    turns = math.floor(y / k2)
+    # the turn: by comparison in the first two (where the paths run), else by division (the same integer: the
+    # quotient is correctly rounded, so it is below 1 for y below k2 and below 2 below 2 k2)
+    if 0.0 <= y < k2:
+        turns = 0.0
+    elif k2 <= y < 2 * k2:
+        turns = 1.0
+    else:
+        turns = math.floor(y / k2)
     rest = y - turns * k2
     j = min(int(rest), k2 - 1)
     return turns * C[i, k2] + C[i, j] + (rest - j) * (C[i, j + 1] - C[i, j])
+
+
+@_jit
+def _q_corner(C, i, t):
+    r""":func:`_q` at the integer ``t`` (a corner of the grid of cells): the same number without the division and the
+    interpolation (whose weight is 0 there)."""
+    k2 = C.shape[1] - 1
+    turns = t // k2
+    return turns * C[i, k2] + C[i, t - turns * k2]
 
 
 @_jit
@@ -172,7 +238,7 @@ def column_value(C, y):
 
 
 @_jit
-def _band_step(C, i, r, lo_a, hi_a, lo_b, hi_b, E, P, row, stack):
+def _band_step(C, r, Qg, filled, i, lo_a, hi_a, lo_b, hi_b, E, P, values, stack):
     r"""One column of :func:`band_columns`: ``E[i + 1, b2] = max_b E[i, b] + sqrt(Q_i(b2 / r) - Q_i(b / r))`` over
     ``lo_a <= b <= min(hi_a, b2)`` for every ``b2`` in ``[lo_b, hi_b]`` (``lo_a <= lo_b``), ``P`` the leftmost best ``b``.
 
@@ -180,21 +246,31 @@ def _band_step(C, i, r, lo_a, hi_a, lo_b, hi_b, E, P, row, stack):
     the quadrangle property :math:`w(b, b_2) + w(b', b_2') \ge w(b, b_2') + w(b', b_2)` for :math:`b < b'`,
     :math:`b_2 < b_2'` (the two middle differences against the two extreme ones, of equal sum); adding ``E[i, b]`` keeps
     it, so the leftmost best ``b`` does not decrease with ``b2``: divide and conquer over ``b2``, each middle ``b2``
-    scanned only between the best ``b`` of its neighbours, ``O(w log w)`` for a band ``w`` wide instead of ``w^2``."""
-    for b in range(lo_a, hi_b + 1):
+    scanned only between the best ``b`` of its neighbours, ``O(w log w)`` for a band ``w`` wide instead of ``w^2``.
+    ``Qg[i, b]`` holds :math:`Q_i(b / r)` for ``filled[i, 0] <= b <= filled[i, 1]``, extended here to the band (the
+    programmes of one screening share it: each column's values computed once, not once per programme)."""
+    row = Qg[i]
+    if filled[i, 0] > filled[i, 1]:
+        filled[i, 0], filled[i, 1] = lo_a, lo_a - 1
+    for b in range(lo_a, filled[i, 0]):
         row[b] = _q(C, i, b / r)
-    top = 0
+    for b in range(filled[i, 1] + 1, hi_b + 1):
+        row[b] = _q(C, i, b / r)
+    filled[i, 0], filled[i, 1] = min(filled[i, 0], lo_a), max(filled[i, 1], hi_b)
     stack[0, 0], stack[0, 1], stack[0, 2], stack[0, 3] = lo_b, hi_b, lo_a, hi_a
     top = 1
     while top:
         top -= 1
         left, right, first, last = stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3]
         mid = (left + right) // 2
+        end = min(last, mid) + 1
+        top_q = row[mid]
+        for b in range(first, end):                               # the candidates' values first: a loop that
+            values[b] = E[i, b] + math.sqrt(max(top_q - row[b], 0.0))   # compiles to vector square roots
         best, where = -np.inf, first
-        for b in range(first, min(last, mid) + 1):
-            value = E[i, b] + math.sqrt(max(row[mid] - row[b], 0.0))
-            if value > best:
-                best, where = value, b
+        for b in range(first, end):
+            if values[b] > best:
+                best, where = values[b], b
         E[i + 1, mid] = best
         P[i + 1, mid] = where
         if left < mid:
@@ -206,6 +282,25 @@ def _band_step(C, i, r, lo_a, hi_a, lo_b, hi_b, E, P, row, stack):
 
 
 @_jit
+def _grid_values(C, m):
+    """Room for :math:`Q_i(b / r)` at ``m`` grid points per column, none computed yet (:func:`_band_step`)."""
+    filled = np.empty((C.shape[0], 2), np.int64)
+    filled[:, 0], filled[:, 1] = 1, 0
+    return np.empty((C.shape[0], m)), filled
+
+
+@_jit
+def _band_programme(C, r, Qg, filled, lo, hi, E, P, values, stack):
+    """:func:`band_columns` with the grid values ``Qg`` that ``filled`` says are computed (:func:`_band_step`;
+    ``values``, ``stack``: workspace)."""
+    k1 = C.shape[0]
+    E[0, lo[0]] = 0.0
+    for i in range(k1):
+        _band_step(C, r, Qg, filled, i, lo[i], hi[i], max(lo[i + 1], lo[i]), hi[i + 1], E, P, values, stack)
+    return E[k1, lo[k1]]
+
+
+@_jit
 def band_columns(C, r, lo, hi, E, P):
     r"""The best path whose crossing of the line ``x = i`` is a point ``b / r`` of the grid of spacing ``1 / r`` with
     ``lo[i] <= b <= hi[i]`` (``(k1 + 1,)`` each, non-decreasing, ``lo[i] <= hi[i]``; the start ``lo[0] = hi[0]``, the end
@@ -213,13 +308,9 @@ def band_columns(C, r, lo, hi, E, P):
     (``(k1 + 1, m)``, ``m > hi[k1]``: the best value to each point of the band, its predecessor on the line before),
     returns the best value (:func:`column_value` of the path).  The values are those of the plain programme over every
     pair of grid points (the tests compare them); each column by :func:`_band_step`."""
-    k1 = C.shape[0]
-    row = np.empty(E.shape[1])
-    stack = np.empty((2 * E.shape[1] + 8, 4), np.int64)
-    E[0, lo[0]] = 0.0
-    for i in range(k1):
-        _band_step(C, i, r, lo[i], hi[i], max(lo[i + 1], lo[i]), hi[i + 1], E, P, row, stack)
-    return E[k1, lo[k1]]
+    Qg, filled = _grid_values(C, E.shape[1])
+    return _band_programme(C, r, Qg, filled, lo, hi, E, P, np.empty(E.shape[1]),
+                           np.empty((2 * E.shape[1] + 8, 4), np.int64))
 
 
 @_jit
@@ -256,7 +347,7 @@ def screen_starts(C, r, first, last, turn, near, width):
     M = turn
     count = last - first + 1
     E = np.empty((k1 + 1, last + M + 1))
-    P = np.zeros((k1 + 1, last + M + 1), np.int64)
+    P = np.empty((k1 + 1, last + M + 1), np.int64)
     paths = np.empty((count, k1 + 1), np.int64)
     values = np.empty(count)
     lo = np.empty(k1 + 1, np.int64)
@@ -265,7 +356,9 @@ def screen_starts(C, r, first, last, turn, near, width):
         lo[i] = min(max(near[i] - width, first), first + M)
         hi[i] = max(min(near[i] + width, first + M), first)
     lo[0], hi[0], lo[k1], hi[k1] = first, first, first + M, first + M
-    values[0] = band_columns(C, r, lo, hi, E, P)
+    Qg, filled = _grid_values(C, E.shape[1])
+    work, band_stack = np.empty(E.shape[1]), np.empty((2 * E.shape[1] + 8, 4), np.int64)
+    values[0] = _band_programme(C, r, Qg, filled, lo, hi, E, P, work, band_stack)
     paths[0] = band_path(P, lo, r)
     if count == 1:
         return values, paths
@@ -273,7 +366,7 @@ def screen_starts(C, r, first, last, turn, near, width):
         lo[i] = max(paths[0, i], last)
         hi[i] = min(paths[0, i] + min(M, last - first + 2 * width), last + M)
     lo[0], hi[0], lo[k1], hi[k1] = last, last, last + M, last + M
-    values[count - 1] = band_columns(C, r, lo, hi, E, P)
+    values[count - 1] = _band_programme(C, r, Qg, filled, lo, hi, E, P, work, band_stack)
     paths[count - 1] = band_path(P, lo, r)
     stack = np.empty((count + 2, 2), np.int64)
     stack[0, 0], stack[0, 1] = 0, count - 1
@@ -289,7 +382,7 @@ def screen_starts(C, r, first, last, turn, near, width):
             lo[i] = max(paths[below, i], s)
             hi[i] = min(paths[above, i], s + M)
         lo[0], hi[0], lo[k1], hi[k1] = s, s, s + M, s + M
-        values[k] = band_columns(C, r, lo, hi, E, P)
+        values[k] = _band_programme(C, r, Qg, filled, lo, hi, E, P, work, band_stack)
         paths[k] = band_path(P, lo, r)
         stack[top, 0], stack[top, 1] = below, k
         stack[top + 1, 0], stack[top + 1, 1] = k, above
@@ -302,14 +395,25 @@ def _best_crossing(C, i, y_before, y_after, prev, low):
     r"""The ``y`` in ``[low, y_after]`` that maximises :math:`\sqrt{Q_{prev}(y) - Q_{prev}(y_{before})} +
     \sqrt{Q_i(y_{after}) - Q_i(y)}`: on each piece between integers both are square roots of linear functions
     (concave), whose maximum is explicit."""
+    return _best_crossing_above(C, i, y_before, y_after, prev, low, _q(C, prev, y_before))
+
+
+@_jit
+def _best_crossing_above(C, i, y_before, y_after, prev, low, qb):
+    """:func:`_best_crossing` given ``qb``, :math:`Q_{prev}(y_{before})` (which :func:`polish_columns` needs anyway)."""
     best_y, best = low, -1.0
-    qb = _q(C, prev, y_before)
     qa = _q(C, i, y_after)
     u = low
-    qpu, qiu = _q(C, prev, u), _q(C, i, u)                  # Q_prev and Q_i at u, carried from piece to piece
+    qpu = qb if low == y_before else _q(C, prev, u)          # Q_prev and Q_i at u, carried from piece to piece
+    qiu = _q(C, i, u)
     while True:
-        v = min(math.floor(u) + 1.0, y_after)
-        qpv, qiv = _q(C, prev, v), _q(C, i, v)
+        corner = math.floor(u) + 1.0
+        if corner < y_after:
+            v = corner
+            qpv, qiv = _q_corner(C, prev, int(corner)), _q_corner(C, i, int(corner))
+        else:
+            v = y_after
+            qpv, qiv = _q(C, prev, v), qa
         A = max(qpu - qb, 0.0)
         B = max(qa - qiu, 0.0)
         length = v - u
@@ -342,18 +446,39 @@ def polish_columns(C, y, closed, sweeps, tol, omega):
     k1 = y.shape[0] - 1
     k2 = C.shape[1] - 1
     value = column_value(C, y)
+    # a crossing whose best place was its own and whose neighbours have not moved since is skipped: its step
+    # depends on them alone, so it would stay again (the same numbers as without the skip, sooner)
+    moved = np.full(k1 + 1, -1, np.int64)                        # the step at which each crossing last moved
+    settled = np.full(k1 + 1, -2, np.int64)                      # the step at which it last stayed where it was
+    step = 0
     for sweep in range(sweeps):
+        # the sweep's value as column_value sums it, column i - 1 once crossing i has moved (its Q at the lower
+        # crossing is the step's own)
+        new_value = 0.0
         for i in range(0 if closed else 1, k1):
+            step += 1
             old = y[i]
             if i == 0:
-                low = y[k1 - 1] - k2
-                new = _best_crossing(C, 0, low, y[1], k1 - 1, low)
-                new = min(max(old + omega * (new - old), low), y[1])
-                y[0], y[k1] = new, new + k2
+                if not (settled[0] > moved[k1 - 1] and settled[0] > moved[1]):
+                    low = y[k1 - 1] - k2
+                    new = _best_crossing(C, 0, low, y[1], k1 - 1, low)
+                    if new == old:
+                        settled[0] = step
+                    else:
+                        new = min(max(old + omega * (new - old), low), y[1])
+                        y[0], y[k1] = new, new + k2
+                        moved[0] = moved[k1] = step
             else:
-                new = _best_crossing(C, i, y[i - 1], y[i + 1], i - 1, y[i - 1])
-                y[i] = min(max(old + omega * (new - old), y[i - 1]), y[i + 1])
-        new_value = column_value(C, y)
+                below = _q(C, i - 1, y[i - 1])
+                if not (settled[i] > moved[i - 1] and settled[i] > moved[i + 1]):
+                    new = _best_crossing_above(C, i, y[i - 1], y[i + 1], i - 1, y[i - 1], below)
+                    if new == old:
+                        settled[i] = step
+                    else:
+                        y[i] = min(max(old + omega * (new - old), y[i - 1]), y[i + 1])
+                        moved[i] = step
+                new_value += math.sqrt(max(_q(C, i - 1, y[i]) - below, 0.0))
+        new_value += math.sqrt(max(_q(C, k1 - 1, y[k1]) - _q(C, k1 - 1, y[k1 - 1]), 0.0))
         if new_value < value:
             omega = 1.0                                          # over-relaxation overshot: plain ascent from here
         elif new_value - value <= tol * new_value:
@@ -399,3 +524,34 @@ def column_path(W, y, floor):
     out[n, 0], out[n, 1] = float(k1), y[k1]
     n += 1
     return out[:n].copy()
+
+
+@_jit
+def crossings_matching(A, B, W, y, rotations):
+    r"""The matching of the crossings ``y`` (``(k1 + 1,)``) at the cell weights ``W``: ``(x, y, value, angle)``, the
+    points of :func:`column_path` and their :func:`path_value`.  First the crossings within ``1e-11`` of a corner are
+    put on it and every column is made at least ``1e-9`` of an edge high, each crossing raised the least (taken off
+    the top if that pushes the end), so that no edge of the registered polygons is empty or next to empty (the
+    value changes by less than ``1e-9``).  ``y`` is not changed."""
+    k1, k2 = W.shape
+    gap = 1e-9
+    z = np.empty(k1 + 1)
+    running = -np.inf
+    for i in range(k1 + 1):
+        corner = math.floor(y[i] + 0.5)
+        v = corner if abs(y[i] - corner) < 1e-11 else y[i]
+        running = max(running, v - gap * i)                      # y[i + 1] >= y[i] + gap: the running maximum
+        z[i] = running + gap * i
+    if z[k1] > z[0] + k2:                                        # the gaps pushed the end: take them off the top
+        for i in range(k1 + 1):
+            z[i] = min(z[i], z[0] + k2 - gap * (k1 - i))
+        z[k1] = z[0] + k2
+    mean = 0.0
+    for i in range(k1):
+        for j in range(k2):
+            mean += W[i, j] * W[i, j]
+    points = column_path(W, z, 1e-9 * (mean / (k1 * k2)) + 1e-300)
+    x, yy = points[:, 0].copy(), points[:, 1].copy()
+    value, angle = path_value(A, B, x, yy, rotations)
+    return x, yy, value, angle
+

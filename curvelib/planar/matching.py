@@ -69,8 +69,8 @@ from ._compiled_matching import (
     band_columns,
     band_path,
     cell_weights,
-    column_path,
     column_sums,
+    crossings_matching,
     path_pieces,
     polish_columns,
     screen_starts,
@@ -110,7 +110,7 @@ def grid_points(k1: int, k2: int) -> int:
     """Points per edge of the second polygon in the dynamic programme for polygons of ``k1`` and ``k2`` edges:
     ``128 // max(k1, k2)``, between 2 and 8 (a fine grid where the polygons are coarse; the ascent of step 3 moves
     the crossings off the grid anyway)."""
-    return int(np.clip(128 // max(k1, k2), 2, 8))
+    return min(max(128 // max(k1, k2), 2), 8)
 
 
 class Matching(NamedTuple):
@@ -168,29 +168,17 @@ def _grid_search(C, start, r):
 
 
 def _matching(A, B, W, y, rotations) -> Matching:
-    """The :class:`Matching` of the crossings ``y`` at the weights ``W``, its value at its best angle (``rotations``)."""
-    k1, k2 = len(A), len(B)
-    # crossings within 1e-11 of a corner put on it, and every column at least 1e-9 of an edge high, so that no edge
-    # of the registered polygons is empty or next to empty (the value changes by less than 1e-9)
-    corner = np.round(y)
-    y = np.where(np.abs(y - corner) < 1e-11, corner, y)
-    gap = 1e-9
-    steps = gap * np.arange(k1 + 1)
-    y = np.maximum.accumulate(y - steps) + steps                 # y[i + 1] >= y[i] + gap, each raised the least
-    if y[k1] > y[0] + k2:                                        # the gaps pushed the end: take them off the top
-        y = np.minimum(y, y[0] + k2 - gap * (k1 - np.arange(k1 + 1)))
-        y[k1] = y[0] + k2
-    points = column_path(W, y, 1e-9 * float(np.mean(W * W)) + 1e-300)
-    x, yy = np.ascontiguousarray(points[:, 0]), np.ascontiguousarray(points[:, 1])
-    value, angle = path_value(A, B, x, yy, rotations)
-    return Matching(x=x, y=yy, angle=angle, value=value)
+    """The :class:`Matching` of the crossings ``y`` at the weights ``W``, its value at its best angle (``rotations``;
+    :func:`curvelib.planar._compiled_matching.crossings_matching`)."""
+    x, yy, value, angle = crossings_matching(A, B, W, y, rotations)
+    return Matching(x=x, y=yy, angle=float(angle), value=float(value))
 
 
 def _polish(C, y, closed):
     """The coordinate ascent of step 3 (:func:`curvelib.planar._compiled_matching.polish_columns`) on a copy of ``y``,
     over-relaxed (the chain of crossings converges in about ``k1`` sweeps instead of ``k1^2``) until that overshoots."""
     y = y.copy()
-    polish_columns(C, y, closed, SWEEPS, POLISH_TOL, float(np.clip(2 - 12 / len(C), 1.5, 1.95)))
+    polish_columns(C, y, closed, SWEEPS, POLISH_TOL, min(max(2 - 12 / len(C), 1.5), 1.95))
     return y
 
 
@@ -261,10 +249,17 @@ def _starts(A, B, rotations):
     else:
         runs, bins = [(0, M - 1)], np.zeros(M, np.int64)
     values, at, paths = [], [], []
+    weights = {}                                                 # the weights at each bin's angle, computed once
+
+    def at_angle(angle):
+        if angle not in weights:
+            weights[angle] = _weights(Ac, Bc, angle)
+        return weights[angle]
+
     near, width = np.zeros(len(Ac) + 1, np.int64), M
     for first, last in runs:
         angle = (bins[first] + 0.5) * (np.pi / SCREEN_ANGLES) if rotations else 0.0
-        found, crossings = screen_starts(_weights(Ac, Bc, angle)[1], r, int(first), int(last), M, near, width)
+        found, crossings = screen_starts(at_angle(angle)[1], r, int(first), int(last), M, near, width)
         near, width = crossings[-1] + 1, int(SCREEN_BAND * M)
         values.append(found)
         paths.extend(crossings)
@@ -275,7 +270,7 @@ def _starts(A, B, rotations):
     # the kept starts polished (step 4, short) at their angle, then ranked again
     polished = []
     for k in kept:
-        W, C = _weights(Ac, Bc, at[k])
+        W, C = at_angle(at[k])
         y = paths[k] / r
         polish_columns(C, y, True, SCREEN_SWEEPS, 1e-13, 1.8)
         polished.append(_matching(Ac, Bc, W, y, rotations))

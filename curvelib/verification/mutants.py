@@ -220,6 +220,12 @@ MUTANTS = [
     Mutant("screen-band-capped-by-lower-path", "the screening of every start seeks a middle start's path at most an "
            "edge above the lower start's, not up to the upper start's", "planar/_compiled_matching.py",
            "hi[i] = min(paths[above, i], s + M)", "hi[i] = min(paths[below, i] + r, s + M)"),
+    Mutant("straight-angle-fold-drops-sign", "the screening's straight-path angles fold a cell's argument by pi without "
+           "turning its inner product round (the bins of the starts from wrong angles)", "planar/_compiled_matching.py",
+           "                    delta -= math.pi\n                    z = -z\n", "                    delta -= math.pi\n"),
+    Mutant("grid-values-short-by-one", "the screening's shared grid values of a column stop one point short of the "
+           "band (the programme reads a stale or unset value)", "planar/_compiled_matching.py",
+           "    for b in range(filled[i, 1] + 1, hi_b + 1):", "    for b in range(filled[i, 1] + 1, hi_b):"),
     Mutant("reversal-never-searched", "modulo_reversal accepted but the second polygon never matched backwards",
            "planar/shape_space.py",
            "    for backwards in ((False, True) if options.modulo_reversal else (False,)):\n        second",
