@@ -19,6 +19,8 @@ import math
 import numba
 import numpy as np
 
+from ._compiled_geodesic import edge_dots
+
 __all__ = ["family_acceleration"]
 
 
@@ -41,13 +43,7 @@ def family_acceleration(c, u, a, b, closed, scale_invariant, flat, out, ell, P, 
     m = ell.shape[0]
     length, energy, rate, shortest = 0.0, 0.0, 0.0, np.inf
     for i in range(m):
-        j = i + 1 if i + 1 < n else 0
-        s, ew, ww = 0.0, 0.0, 0.0
-        for k in range(d):
-            ek, wk = c[j, k] - c[i, k], u[j, k] - u[i, k]
-            s += ek * ek
-            ew += ek * wk
-            ww += wk * wk
+        s, ew, ww = edge_dots(c.T, u.T, i, i + 1 if i + 1 < n else 0)
         li = math.sqrt(s)
         ell[i] = li
         shortest = min(shortest, li)

@@ -22,7 +22,20 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["theorem48_acceleration"]
+__all__ = ["theorem48_acceleration", "edge_dots"]
+
+
+@numba.njit(cache=True, error_model="numpy", nogil=True, inline="always")
+def edge_dots(c, u, i, j):
+    """``(|e|^2, <e, w>, |w|^2)`` of the edge from vertex ``i`` to vertex ``j`` of ``c`` and of its velocity ``w`` in ``u``
+    (coordinate-major ``(d, n)``; a vertex-major array enters as its transpose)."""
+    s, p, q = 0.0 * c[0, i], 0.0 * c[0, i], 0.0 * c[0, i]
+    for k in range(c.shape[0]):
+        ek, wk = c[k, j] - c[k, i], u[k, j] - u[k, i]
+        s += ek * ek
+        p += ek * wk
+        q += wk * wk
+    return s, p, q
 
 
 @numba.njit(cache=True, error_model="numpy", nogil=True)
@@ -36,13 +49,7 @@ def theorem48_acceleration(c, u, closed, acc, ell, ed, dd):
     ne = ell.shape[0]
     length, g_cu, g_uu = 0.0, 0.0, 0.0                # numba widens these to complex for complex input
     for i in range(ne):
-        j = i + 1 if i + 1 < n else 0
-        s, p, q = 0.0, 0.0, 0.0
-        for k in range(d):
-            ek, wk = c[k, j] - c[k, i], u[k, j] - u[k, i]
-            s += ek * ek
-            p += ek * wk
-            q += wk * wk
+        s, p, q = edge_dots(c, u, i, i + 1 if i + 1 < n else 0)
         li = np.sqrt(s)
         ell[i] = li
         length += li
