@@ -67,6 +67,7 @@ rows:
     check: shape_space
     tests: [tests/test_shape_space.py::test_a_clockwise_copy_is_the_same_shape,
             tests/test_shape_space.py::test_the_compiled_kernels_are_their_references,
+            tests/test_shape_space.py::test_the_ascent_is_the_plain_ascent,
             tests/test_shape_space.py::test_the_registered_pair_is_the_matched_curves]
     chapter: shape_space
     mutants: [column-sums-unsquared, best-crossing-weights-swapped, reversal-never-searched,

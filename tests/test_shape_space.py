@@ -196,6 +196,26 @@ def test_the_compiled_kernels_are_their_references(rng):
             assert np.minimum(gap, np.pi - gap).max() < 1e-12
 
 
+@pytest.mark.parametrize("closed", [True, False])
+def test_the_ascent_is_the_plain_ascent(rng, closed):
+    """polish_columns skips settled crossings and sums its value inside the sweep: the same crossings, bitwise, and the
+    same number of sweeps as the plain ascent, from grid paths (crossings on corners) and from random ones, over-relaxed
+    and not."""
+    for k1, k2 in ((7, 9), (12, 12), (20, 13)):
+        A = ref.lifts_of(closed_polygon(rng, k1) if closed else open_polygon(rng, k1 + 1), closed)
+        B = ref.lifts_of(closed_polygon(rng, k2) if closed else open_polygon(rng, k2 + 1), closed)
+        W, C = mt._weights(A, B, rng.uniform(0, np.pi))
+        start = int(rng.integers(0, 2 * k2)) if closed else 0
+        grid = mt._grid_search(C, start, 2)
+        drawn = np.concatenate([[grid[0]], np.sort(rng.uniform(grid[0], grid[0] + k2, k1 - 1)), [grid[0] + k2]])
+        for y0 in (grid, drawn):
+            for sweeps, tol, omega in ((20000, 1e-10, 1.7), (15, 1e-13, 1.8), (20000, 1e-12, 1.0)):
+                fast, plain = y0.copy(), y0.copy()
+                done = cm.polish_columns(C, fast, closed, sweeps, tol, omega)
+                assert done == ref.plain_polish(C, plain, closed, sweeps, tol, omega)
+                np.testing.assert_array_equal(fast, plain)
+
+
 def test_the_registered_pair_is_the_matched_curves(rng):
     """The registered polygons lie on the given ones (the first subdivided, the second at the matched parameters), and
     the exact distance of the pair is the reported one; the geodesic runs from the refined c1 to the registered c2."""

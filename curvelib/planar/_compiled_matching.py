@@ -442,7 +442,9 @@ def polish_columns(C, y, closed, sweeps, tol, omega):
     ``omega``, kept between the neighbours) until a sweep lowers the value, plainly from then on; a closed path's
     first crossing moves too (the last one ``k2`` above it).  Unlike an ascent through fixed cells, a crossing may
     move past a corner, so the cells of the path change.  Stops when a sweep raises the value by at most ``tol``
-    times it; returns the sweeps done."""
+    times it; returns the sweeps done.  The same numbers as the plain ascent
+    (:func:`curvelib.verification.matching_reference.plain_polish`), with less work: a crossing that stayed put is not
+    stepped again until a neighbour moves, and the value is summed during the sweep."""
     k1 = y.shape[0] - 1
     k2 = C.shape[1] - 1
     value = column_value(C, y)

@@ -7,6 +7,9 @@ r"""References for the matching of polygons (:mod:`curvelib.planar.matching`), c
   of the second polygon on that grid and every angle of a grid of angles, each step's weight by the midpoint rule
   of :func:`path_inner_product` (compiled, but sharing no code with the library's search);
 - :func:`grid_columns_match`: the columns' dynamic programme over every pair of grid points, no pruning;
+- :func:`plain_polish`: the coordinate ascent of :func:`curvelib.planar._compiled_matching.polish_columns` as first
+  written, every crossing stepped in every sweep and the value summed afresh (the kernel skips settled crossings and
+  sums the value inside the sweep: the same numbers);
 - :func:`continuous_open_match`: open curves, a smooth monotone warp (a cumulative softmax of ``knots`` values)
   optimised by ``scipy.optimize.minimize`` from the identity, with the value of its polygon interpolant.
 
@@ -21,7 +24,7 @@ import numba
 import numpy as np
 
 __all__ = ["path_pieces_of", "path_inner_product", "brute_force_match", "continuous_open_match", "lifts_of",
-           "grid_columns_match"]
+           "grid_columns_match", "plain_polish"]
 
 _jit = numba.njit(cache=True)
 
@@ -201,3 +204,32 @@ def grid_columns_match(W, r, start, turn=None):
         crossings[i] = b
         b = P[i, b]
     return float(E[turn]), (start + crossings) / r
+
+
+def plain_polish(C, y, closed, sweeps, tol, omega):
+    """The crossings ``y`` (``(k1 + 1,)``, changed in place) after the coordinate ascent of
+    :func:`curvelib.planar._compiled_matching.polish_columns` without its economies; returns the sweeps done.  Each
+    step is the kernel's exact :func:`~curvelib.planar._compiled_matching._best_crossing` (which the tests check
+    against a fine search), the value :func:`~curvelib.planar._compiled_matching.column_value` after every sweep."""
+    from curvelib.planar import _compiled_matching as cm
+
+    k1, k2 = len(y) - 1, C.shape[1] - 1
+    value = cm.column_value(C, y)
+    for sweep in range(sweeps):
+        for i in range(0 if closed else 1, k1):
+            old = y[i]
+            if i == 0:
+                low = y[k1 - 1] - k2
+                new = cm._best_crossing(C, 0, low, y[1], k1 - 1, low)
+                new = min(max(old + omega * (new - old), low), y[1])
+                y[0], y[k1] = new, new + k2
+            else:
+                new = cm._best_crossing(C, i, y[i - 1], y[i + 1], i - 1, y[i - 1])
+                y[i] = min(max(old + omega * (new - old), y[i - 1]), y[i + 1])
+        new_value = cm.column_value(C, y)
+        if new_value < value:
+            omega = 1.0
+        elif new_value - value <= tol * new_value:
+            return sweep + 1
+        value = new_value
+    return sweeps

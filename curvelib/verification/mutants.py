@@ -223,6 +223,9 @@ MUTANTS = [
     Mutant("straight-angle-fold-drops-sign", "the screening's straight-path angles fold a cell's argument by pi without "
            "turning its inner product round (the bins of the starts from wrong angles)", "planar/_compiled_matching.py",
            "                    delta -= math.pi\n                    z = -z\n", "                    delta -= math.pi\n"),
+    Mutant("ascent-skips-on-one-neighbour", "the ascent skips a settled crossing when its lower neighbour has not moved, "
+           "whatever the upper one did", "planar/_compiled_matching.py",
+           "if not (settled[i] > moved[i - 1] and settled[i] > moved[i + 1]):", "if not (settled[i] > moved[i - 1]):"),
     Mutant("grid-values-short-by-one", "the screening's shared grid values of a column stop one point short of the "
            "band (the programme reads a stale or unset value)", "planar/_compiled_matching.py",
            "    for b in range(filled[i, 1] + 1, hi_b + 1):", "    for b in range(filled[i, 1] + 1, hi_b):"),
