@@ -59,15 +59,16 @@ class AccelerationKernel:
     """
 
     def __init__(self, d: int, n: int, closed: bool = True, dtype=float):
-        ne = n if closed else n - 1             # number of edges
-        self.closed, self.n, self.ne = closed, n, ne
+        self.closed = closed
         self.acc = np.empty((d, n), dtype)
-        self.ell, self.ed, self.dd = (np.empty(ne, dtype) for _ in range(3))
+        self.ell, self.ed, self.dd = (np.empty(n if closed else n - 1, dtype) for _ in range(3))
 
-    def __call__(self, c: np.ndarray, u: np.ndarray):
-        # three passes over the edges, compiled (curvelib._compiled_geodesic): the formula is written there
-        theorem48_acceleration(c, u, self.closed, self.acc, self.ell, self.ed, self.dd)
-        return self.acc, self.ell
+    def __call__(self, c: np.ndarray, u: np.ndarray, out=None):
+        # the formula is written in the compiled loops (curvelib._compiled_geodesic); ``out`` (``(d, n)``, any layout,
+        # e.g. the transpose of an ``(n, d)`` array) instead of the kernel's own buffer
+        acc = self.acc if out is None else out
+        theorem48_acceleration(c, u, self.closed, acc, self.ell, self.ed, self.dd)
+        return acc, self.ell
 
 
 def _check_mean_zero(x: np.ndarray, name: str, scale: float, closed: bool = True) -> None:
@@ -137,10 +138,10 @@ def geodesic_acceleration(c, u, *, closed: bool = True, a=None, b=None, scale_in
     _check_mean_zero(c, "c", scale, closed)
     # Means below 1e-10 * max(|u|, 1e-4 |c|) count as round-off (e.g. u = pi_1 of a constant).
     _check_mean_zero(u, "u", max(float(np.abs(u).max()), 1e-4 * scale), closed)
-    # the kernel reads and writes transposed views: no copies to and from its coordinate-major layout
+    # the kernel reads and writes transposed views: no copies to and from its coordinate-major layout (its own
+    # output buffer is never touched, so never paged in)
     acc = np.empty(c.shape)
-    ell, ed, dd = (np.empty(len(c) if closed else len(c) - 1) for _ in range(3))
-    theorem48_acceleration(c.T, u.T, closed, acc.T, ell, ed, dd)
+    _, ell = AccelerationKernel(c.shape[1], c.shape[0], closed)(c.T, u.T, out=acc.T)
     check_edge_lengths(ell, scale, "c", closed)
     return acc
 

@@ -178,15 +178,17 @@ def straight_angles(A, B, r):
             if ty <= t1:
                 j_next += 1
             t0 = t1
+        # best_angle's sweep, comparing squared moduli (no square root per turn): only the angle's bin is used
+        # here, while best_angle's values enter every matching and keep its comparisons of moduli
         _argsort(keys[:n], order[:n])
         S = 0j
         for c in range(n):
             S += w[c]
-        best, best2 = S, S.real * S.real + S.imag * S.imag
+        best, largest = S, S.real * S.real + S.imag * S.imag
         for k in range(n):
             S -= 2.0 * w[order[k]]
-            if S.real * S.real + S.imag * S.imag > best2:           # squared moduli: no square root per piece
-                best, best2 = S, S.real * S.real + S.imag * S.imag
+            if S.real * S.real + S.imag * S.imag > largest:
+                best, largest = S, S.real * S.real + S.imag * S.imag
         out[s] = -math.atan2(best.imag, best.real)
     return out
 
@@ -544,15 +546,16 @@ def crossings_matching(A, B, W, y, rotations):
         v = corner if abs(y[i] - corner) < 1e-11 else y[i]
         running = max(running, v - gap * i)                      # y[i + 1] >= y[i] + gap: the running maximum
         z[i] = running + gap * i
-    if z[k1] > z[0] + k2:                                        # the gaps pushed the end: take them off the top
+    end = z[0] + k2
+    if z[k1] > end:                                              # the gaps pushed the end: take them off the top
         for i in range(k1 + 1):
-            z[i] = min(z[i], z[0] + k2 - gap * (k1 - i))
-        z[k1] = z[0] + k2
-    mean = 0.0
+            z[i] = min(z[i], end - gap * (k1 - i))
+        z[k1] = end
+    squares = 0.0
     for i in range(k1):
         for j in range(k2):
-            mean += W[i, j] * W[i, j]
-    points = column_path(W, z, 1e-9 * (mean / (k1 * k2)) + 1e-300)
+            squares += W[i, j] * W[i, j]
+    points = column_path(W, z, 1e-9 * (squares / (k1 * k2)) + 1e-300)
     x, yy = points[:, 0].copy(), points[:, 1].copy()
     value, angle = path_value(A, B, x, yy, rotations)
     return x, yy, value, angle
