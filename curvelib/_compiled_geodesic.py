@@ -2,7 +2,11 @@ r"""The compiled right-hand side of Theorem 4.8 (numba): a few passes over the e
 
 .. math::
 
-    c_{tt} = G_c(c, u)\,u - \tfrac12 G_c(u, u)\,c + D_s^{-1}\pi_0\,m,\qquad
+    c_{tt} &= G_c(c, u)\,u - \tfrac12 G_c(u, u)\,c \\
+           &\quad + D_s^{-1}\pi_0\,m,
+
+.. math::
+
     m^i = \frac{\langle e^i, \delta u^i\rangle\,\delta u^i - \frac12|\delta u^i|^2 e^i}{(\ell^i)^2}
 
 (``m`` is the argument of :math:`D_s^{-1}\pi_0` times :math:`\ell^i`).  Pass one: the edge lengths and the two
