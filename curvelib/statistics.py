@@ -38,7 +38,7 @@ from .planar.shape_space import reparametrization_route
 from .planar.signs import Sweep
 from .planar.stiefel import stiefel_exp
 
-__all__ = ["frechet_mean", "FrechetMean", "tangent_pca", "TangentPCA", "knn_classify", "procrustes_distance_matrix",
+__all__ = ["frechet_mean", "FrechetMean", "STEP_HALVINGS", "tangent_pca", "TangentPCA", "knn_classify", "procrustes_distance_matrix",
            "classical_mds"]
 
 
@@ -74,7 +74,9 @@ class FrechetMean:
     frame, radius :
         Its frame (``(n, 2)``) and radius.
     status : str
-        ``"converged"`` (the Riemannian gradient below ``tol``) or ``"not_converged"``.
+        ``"converged"`` (the Riemannian gradient below ``tol``), ``"not_converged"`` (``max_iter`` steps), or
+        ``"stalled"``: no step along the mean logarithm, down to :data:`STEP_HALVINGS` halvings of it, lowers the sum of
+        squared distances (the alignments, discrete choices, change under it); the mean is the last one that did.
     iterations : int
     gradient_norm : float
         :math:`G`-norm of the mean of the logarithms at the last step.
@@ -163,6 +165,9 @@ class _OpenRotations:
 
 
 #: The geometry of each quotient by the route of its distance (:mod:`curvelib._routes`).
+#: Halvings of a Karcher step that raises the sum of squared distances before :func:`frechet_mean` reports "stalled".
+STEP_HALVINGS = 8
+
 GEOMETRIES = {"grassmann": _ClosedRotations, "open modulo rotations": _OpenRotations}
 
 
@@ -178,7 +183,7 @@ def _refined_frame(c, closed):
     return Y[0], float(r[0])
 
 
-def _registered_logs(geometry, Y_mu, r_mu, polygons, options, search):
+def _registered_logs(geometry, Y_mu, r_mu, polygons, options, search, hints):
     r"""Modulo reparametrization: the logarithm at the mean of each shape registered to it, on the mean's edges.
 
     Each shape is matched to the mean (the route of :mod:`curvelib.planar.shape_space`); on the common refinement
@@ -186,14 +191,20 @@ def _registered_logs(geometry, Y_mu, r_mu, polygons, options, search):
     that of the quotient (``geometry``).  The refined mean's frame row on a piece that covers the share ``tau`` of the
     mean's edge ``i`` is :math:`\sqrt\tau\,Y_i`, so the mean's polygons of its own ``k`` edges are a linear slice of
     the refined ones, totally geodesic (Theorem 4.1), and the gradient along them is the orthogonal projection of the
-    refined logarithm, :math:`\delta Y_i = \sum_{\text{pieces of } i}\sqrt\tau\,\delta Y_p` (it keeps
-    :math:`Y^T\delta Y`, so tangency and horizontality).  Returns ``(dY (m, k, 2), rho, distances, shifts)``."""
+    refined logarithm, :math:`\delta Y_i = \sum_{\text{pieces of } i}\pm\sqrt\tau\,\delta Y_p` (the sign that of the
+    refined frame's row against :math:`Y_i`: the refined frame is a principal lift, the mean's need not be; it keeps
+    :math:`Y^T\delta Y`, so tangency and horizontality).  ``hints``: each shape's matching to an earlier mean of the
+    same ``k`` vertices (or None), measured beside the search's (so that a distance never exceeds the one along the
+    earlier registration, continuous in the mean).  Returns ``((dY (m, k, 2), rho, distances, shifts), matchings)``."""
     closed = polygons.closed
     mu = polygon_of_frame(Y_mu, r_mu, closed)
     k = len(Y_mu)
     logs, rho, dist = np.zeros((len(polygons.P), k, 2)), np.zeros(len(polygons.P)), np.zeros(len(polygons.P))
+    matchings = []
     for j, c in enumerate(polygons.P):
-        found = reparametrization_route(pair_of(mu, c, closed, same_shape=False), options)
+        found = reparametrization_route(pair_of(mu, c, closed, same_shape=False), options,
+                                        hints=() if hints is None else (hints[j],))
+        matchings.append(found.matching)
         if found.status not in ("converged", "collapse"):
             raise RuntimeError(f"shapes[{j}]: no geodesic to the mean found ({found.status}): {found.message}")
         x = common_refinement(found.matching, k, len(c) if closed else len(c) - 1, closed)[0]
@@ -202,10 +213,13 @@ def _registered_logs(geometry, Y_mu, r_mu, polygons, options, search):
         dY, theta2, _ = geometry.logs(Y_ref, Y_reg[None], False, search)
         tau = np.mod(np.diff(np.append(x, x[0] + k)), k) if closed else np.diff(x)
         edge = np.floor(x[:len(tau)] + 0.5 * tau).astype(np.int64) % k          # the mean's edge under each piece
-        np.add.at(logs[j], edge, np.sqrt(tau)[:, None] * dY[0])
+        # the refined frame is the principal lift of the refined polygon, so its row on a piece is +-sqrt(tau) Y_i:
+        # the mean's frame (moved by the iteration) need not be a principal lift, and the sign goes with the row
+        sign = np.sign(np.einsum("pi,pi->p", Y_ref, Y_mu[edge]))
+        np.add.at(logs[j], edge, (sign * np.sqrt(tau))[:, None] * dY[0])
         rho[j] = 0.0 if options.modulo_scaling else np.log(r_j / r_mu)
         dist[j] = np.sqrt(4 * rho[j] ** 2 + 2 * theta2[0])
-    return logs, rho, dist, np.zeros(len(polygons.P), int)
+    return (logs, rho, dist, np.zeros(len(polygons.P), int)), matchings
 
 
 def frechet_mean(shapes, *, closed: bool = True, modulo_scaling: bool = True, modulo_starting_point=None,
@@ -246,7 +260,10 @@ def frechet_mean(shapes, *, closed: bool = True, modulo_scaling: bool = True, mo
     -------
     FrechetMean
         With the status and the gradient norm: the iteration is not guaranteed to converge on a
-        quotient with discrete choices (the alignments may change from step to step); it says so.
+        quotient with discrete choices (the alignments may change from step to step); it says so.  Each
+        step lowers the sum of squared distances (a step that raises it is halved, status ``"stalled"`` if
+        no fraction lowers it); modulo reparametrization each shape's last registration is measured beside
+        the search's new ones, so a small step cannot jump to a worse registration.
 
     Examples
     --------
@@ -284,9 +301,15 @@ def frechet_mean(shapes, *, closed: bool = True, modulo_scaling: bool = True, mo
                                 sign_search=sign_search, modulo_reparametrization=True, modulo_reversal=modulo_reversal)
         geometry = GEOMETRIES["grassmann" if closed else "open modulo rotations"]
         radii = np.sqrt(2 * polygons.L)
+        registrations = {"accepted": None}      # each shape's matching to the last mean accepted, and the last found
 
         def logs(Y_mu, r_mu):
-            return _registered_logs(geometry, Y_mu, r_mu, polygons, options, sign_search)
+            found, registrations["last"] = _registered_logs(geometry, Y_mu, r_mu, polygons, options, sign_search,
+                                                            registrations["accepted"])
+            return found
+
+        def accept():
+            registrations["accepted"] = registrations["last"]
 
         def frame(k):
             return _refined_frame(polygons.P[k], closed)
@@ -300,6 +323,9 @@ def frechet_mean(shapes, *, closed: bool = True, modulo_scaling: bool = True, mo
         def logs(Y_mu, r_mu):
             return _logs(geometry, Y_mu, r_mu, Y, radii, options.modulo_scaling, options.modulo_starting_point,
                          sign_search)
+
+        def accept():
+            pass
 
         def frame(k):
             return Y[k], float(radii[k])
@@ -317,18 +343,32 @@ def frechet_mean(shapes, *, closed: bool = True, modulo_scaling: bool = True, mo
     if modulo_scaling:
         r_mu = float(np.exp(np.mean(np.log(radii))))
     status, norm = "not_converged", np.inf
+    state = logs(Y_mu, r_mu)
+    accept()
     for iteration in range(1, max_iter + 1):
-        dY, rho, dist, shifts = logs(Y_mu, r_mu)
+        dY, rho, dist, shifts = state
         step, step_r = dY.mean(axis=0), float(rho.mean())
         norm = float(np.sqrt(2 * np.sum(step**2) + 4 * step_r**2))
         if norm < tol:
             status = "converged"
             break
-        Y_mu = geometry.exp(Y_mu, step)                                         # a horizontal geodesic
-        r_mu *= float(np.exp(step_r))
+        # a step along the mean logarithm (a horizontal geodesic), halved until it lowers the sum of squared
+        # distances: the alignments are discrete choices, so a full step can land where they jump and the sum rises
+        cost, fraction = float(np.sum(dist**2)), 1.0
+        for _ in range(STEP_HALVINGS + 1):
+            Y_new, r_new = geometry.exp(Y_mu, fraction * step), r_mu * float(np.exp(fraction * step_r))
+            trial = logs(Y_new, r_new)
+            if np.sum(trial[2] ** 2) <= cost:
+                break
+            fraction /= 2
+        else:
+            status = "stalled"
+            break
+        Y_mu, r_mu, state = Y_new, r_new, trial
+        accept()
     else:
         iteration = max_iter
-        dY, rho, dist, shifts = logs(Y_mu, r_mu)
+    dY, rho, dist, shifts = state
     return FrechetMean(mean=polygon_of_frame(Y_mu, r_mu, closed), frame=Y_mu, radius=r_mu, status=status, iterations=iteration,
                        gradient_norm=norm, tangents=dY, log_radii=rho, distances=dist, shifts=shifts,
                        modulo_scaling=modulo_scaling, modulo_starting_point=modulo_starting_point, closed=closed,

@@ -305,3 +305,92 @@ def test_the_mean_modulo_reparametrization_descends_along_its_gradient():
     assert pca.explained.sum() <= 1 and pca.shape(0, 1.0).shape == mean.mean.shape
     with pytest.raises(ValueError, match="modulo_starting_point"):
         st.frechet_mean(cells, modulo_reparametrization=True, modulo_starting_point=False)
+
+
+def test_the_mean_gradient_carries_the_sign_of_each_row_of_the_frame():
+    """Modulo reparametrization the refined frame is a principal lift, the mean's frame need not be (the iteration
+    moves it): at the mean's frame with rows negated (the same polygon, its edges the rows squared) the projected
+    gradient is the one at the frame with those rows negated, and it predicts central differences of the sum of
+    squared distances there (the projection without the rows' signs gives the same gradient at both frames, which
+    made the Karcher iteration climb after a few steps)."""
+    from curvelib import statistics as st
+    from curvelib._routes import parse_options
+    from curvelib.planar.stiefel import stiefel_exp
+
+    outlines, _, _ = cl.datasets.load_cells()
+    cells = [cl.resample(outlines[i], 20 + 4 * i) for i in range(3)]
+    start = st.frechet_mean(cells, modulo_reparametrization=True, max_iter=1)
+    Y, r = start.frame, start.radius
+    flip = np.where(np.arange(len(Y)) % 3 == 1, -1.0, 1.0)[:, None]
+    assert np.array_equal(st.polygon_of_frame(flip * Y, r), st.polygon_of_frame(Y, r))
+    options = dict(modulo_rotations=True, modulo_scaling=True, modulo_reparametrization=True)
+    parsed = parse_options(len(Y), 2, closed=True, **options)
+    polygons = st.ragged_polygon_set(cells, True)
+    geometry = st.GEOMETRIES["grassmann"]
+    (at_Y, _, _, _), _ = st._registered_logs(geometry, Y, r, polygons, parsed, "sweep", None)
+    (at_flipped, _, _, _), _ = st._registered_logs(geometry, flip * Y, r, polygons, parsed, "sweep", None)
+    np.testing.assert_allclose(at_flipped, flip * at_Y, atol=1e-12)
+    rng = np.random.default_rng(1)
+    V = rng.normal(size=Y.shape)
+    V -= Y @ (Y.T @ V + V.T @ Y) / 2                                  # tangent: Y^T V skew
+    turn = Y @ np.array([[0.0, -1.0], [1.0, 0.0]])
+    V -= turn * np.sum(turn * V) / np.sum(turn * turn)                # horizontal: no rotation
+
+    def half_sum(frame):
+        return 0.5 * sum(cl.distance(st.polygon_of_frame(frame, r), c, **options) ** 2 for c in cells)
+
+    eps = 1e-4
+    Yf, Vf = flip * Y, flip * V
+    central = (half_sum(stiefel_exp(Yf, eps * Vf)([1.0])[0]) - half_sum(stiefel_exp(Yf, -eps * Vf)([1.0])[0])) / (2 * eps)
+    predicted = -2 * np.sum(at_flipped.sum(axis=0) * Vf)             # G = 2 |dY|^2 on frames
+    assert central == pytest.approx(predicted, rel=0.02), (central, predicted)
+
+
+def test_an_iteration_whose_steps_all_raise_the_sum_stalls_at_the_last_mean(monkeypatch):
+    """A Karcher step that raises the sum of squared distances is halved (down to STEP_HALVINGS times) and, if every
+    fraction of it raises the sum (here the logarithms negated: every step goes uphill), the iteration stops as
+    "stalled" at the mean it had, with its distances and gradient norm, instead of climbing for max_iter steps."""
+    from curvelib import statistics as st
+
+    outlines, _, _ = cl.datasets.load_cells()
+    shapes = [cl.resample(outlines[i], 32) for i in range(0, 60, 6)]
+    start = st.frechet_mean(shapes, max_iter=1, init=shapes[0])          # its distances: those from shapes[0]
+    plain, calls = st._logs, []
+
+    def uphill(*args):
+        calls.append(1)
+        out = plain(*args)
+        return (-out[0],) + out[1:]
+
+    monkeypatch.setattr(st, "_logs", uphill)
+    stalled = st.frechet_mean(shapes, max_iter=25, init=shapes[0])
+    assert stalled.status == "stalled" and stalled.iterations == 1
+    assert len(calls) == 1 + st.STEP_HALVINGS + 1                      # the start, then each fraction tried
+    from_first = [cl.distance(shapes[0], s, modulo_rotations=True, modulo_scaling=True, modulo_starting_point=True)
+                  for s in shapes]
+    np.testing.assert_allclose(stalled.distances, from_first, rtol=1e-9, atol=1e-12)
+    assert stalled.gradient_norm == pytest.approx(start.gradient_norm, rel=1e-12) and stalled.gradient_norm > 0.1
+
+
+def test_a_hinted_matching_is_measured_beside_the_search(monkeypatch):
+    """A matching passed as a hint (as frechet_mean passes each shape's last registration) is measured exactly beside
+    the search's: on a pair where following six starts finds a better matching than the default two, that matching
+    as a hint gives its distance to the default search, and the result says the hint won."""
+    from curvelib._pairs import pair_of
+    from curvelib._routes import parse_options
+    from curvelib.planar import matching
+    from curvelib.planar.shape_space import reparametrization_route
+
+    outlines, _, _ = cl.datasets.load_cells()
+    c1, c2 = cl.resample(outlines[579], 48), cl.resample(outlines[10], 48)
+    options = parse_options(48, 2, closed=True, modulo_rotations=True, modulo_scaling=True,
+                            modulo_reparametrization=True)
+    pair = pair_of(c1, c2, True, same_shape=False)
+    default = reparametrization_route(pair, options)
+    monkeypatch.setattr(matching, "SEEDS", 6)
+    wider = reparametrization_route(pair, options)
+    monkeypatch.undo()
+    assert wider.distance < default.distance - 1e-3                 # the default search falls short here
+    hinted = reparametrization_route(pair, options, hints=(wider.matching,))
+    assert hinted.distance == pytest.approx(wider.distance, rel=1e-12)
+    assert "hint" in hinted.found

@@ -111,9 +111,11 @@ def _canonical_swap(pair: PolygonPair) -> bool:
     return key2 < key1
 
 
-def reparametrization_route(pair: PolygonPair, options) -> ShapeSpaceDistance:
+def reparametrization_route(pair: PolygonPair, options, hints=()) -> ShapeSpaceDistance:
     """The distance in shape space of the planar polygons of ``pair`` (module docstring); ``pair`` may hold polygons with
-    different numbers of vertices."""
+    different numbers of vertices.  ``hints``: matchings of ``pair`` as given (``x`` on ``c1``, ``y`` on ``c2``, e.g. those
+    found for a nearby ``c1`` with its vertices in the same places, as :func:`curvelib.frechet_mean` passes them),
+    measured exactly beside the search's own, so that the distance never exceeds the one along a hint."""
     swap = _canonical_swap(pair)
     first = swapped_pair(pair) if swap else pair
     k1, k2 = len(pair.e1), len(pair.e2)
@@ -124,11 +126,13 @@ def reparametrization_route(pair: PolygonPair, options) -> ShapeSpaceDistance:
         for found in candidates(A, unit_lift(second.e2, second.L2), closed=pair.closed,
                                 rotations=options.modulo_rotations):
             found = _user_matching(found, swap, backwards, k1, k2, pair.closed)
-            registered = registered_pair(pair, found)
-            inner = _inner_options(options, len(registered.e1))
-            solution = EXACT_ROUTES[inner.route].solve(registered, inner)
+            solution, registered = _measured(pair, found, options)
             if best is None or _better(solution, best[0]):
-                best = (solution, found, registered)
+                best = (solution, found, registered, "search")
+    for found in hints:
+        solution, registered = _measured(pair, found, options)
+        if best is None or _better(solution, best[0]):
+            best = (solution, found._replace(value=np.nan), registered, "hint")
     if k1 == k2:                                                 # the identity, at every starting vertex
         inner = _inner_options(options, k1)
         if pair.closed:
@@ -140,17 +144,27 @@ def reparametrization_route(pair: PolygonPair, options) -> ShapeSpaceDistance:
                 found = identity_matching(k1, k2, solution.shift, pair.closed)
                 if backwards:
                     found = found._replace(y=_backwards(found.y, k2, pair.closed), reversed=True)
-                best = (solution, found, None)
-    solution, found, registered = best
+                best = (solution, found, None, "given")
+    solution, found, registered, origin = best
     backwards = " (the second one traced backwards)" if found.reversed else ""
-    if registered is None:                                        # the polygons as given (relabelled) were best
+    if origin == "given":                                         # the polygons as given (relabelled) were best
         c2 = (reversed_second(pair) if found.reversed else pair).c2
         how = ("no matching found beats the polygons as given" + (" at their best starting vertex" if pair.closed else "")
                + backwards)
         return ShapeSpaceDistance(solution, found, pair.c1, np.roll(c2, -solution.shift, axis=0), how)
-    how = (f"matched by dynamic programming on {grid_points(k1, k2)} points per edge and coordinate ascent; the "
-           f"registered polygon measured exactly on {len(registered.e1)} edges" + backwards)
+    if origin == "hint":
+        how = "the matching passed as a hint beats those found by the search"
+    else:
+        how = f"matched by dynamic programming on {grid_points(k1, k2)} points per edge and coordinate ascent"
+    how += f"; the registered polygon measured exactly on {len(registered.e1)} edges" + backwards
     return ShapeSpaceDistance(solution, found, registered.c1, registered.c2, how)
+
+
+def _measured(pair: PolygonPair, found: Matching, options):
+    """The exact solution on the pair registered by the matching ``found`` (of ``pair`` as given), and that pair."""
+    registered = registered_pair(pair, found)
+    inner = _inner_options(options, len(registered.e1))
+    return EXACT_ROUTES[inner.route].solve(registered, inner), registered
 
 
 def _better(solution, best) -> bool:

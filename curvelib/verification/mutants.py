@@ -245,6 +245,15 @@ MUTANTS = [
            "of t2 conj(t1) of the wrong sign (the bug fixed in 955d6b6)", "planar/_compiled_stiefel.py",
            "w1 = b1 * a0 - b0 * a1 + b3 * a2 - b2 * a3", "w1 = b1 * a0 - b0 * a1 - b3 * a2 + b2 * a3"),
     # Section 7's statistics (audit round 3: the five survivors)
+    Mutant("mean-refined-row-sign-dropped", "the mean's gradient modulo reparametrization sums the refined "
+           "logarithm's rows without the sign of the refined frame's row against the mean's", "statistics.py",
+           "np.add.at(logs[j], edge, (sign * np.sqrt(tau))[:, None] * dY[0])",
+           "np.add.at(logs[j], edge, np.sqrt(tau)[:, None] * dY[0])"),
+    Mutant("mean-step-never-halved", "the Karcher iteration takes every step, also one that raises the sum of "
+           "squared distances", "statistics.py",
+           "            if np.sum(trial[2] ** 2) <= cost:", "            if True:"),
+    Mutant("hints-never-measured", "the matchings passed as hints are ignored", "planar/shape_space.py",
+           "    for found in hints:", "    for found in ():"),
     Mutant("mds-no-centring", "classical MDS without the centring matrix J", "statistics.py",
            "np.linalg.eigh(-0.5 * J @ (D**2) @ J)", "np.linalg.eigh(-0.5 * (D**2))"),
     Mutant("grassmann-distance-frame-halved", "grassmann_distance with sum theta^2 instead of 2 sum theta^2",
