@@ -3,8 +3,8 @@ submanifolds": the metrics its belief names).
 
 .. math::
 
-    G^{a,b}_c(h, k) = \frac{1}{\ell_c^{\,s}}\int a^2\langle D_sh, v\rangle\langle D_sk, v\rangle
-    + b^2\langle D_sh, n\rangle\langle D_sk, n\rangle\,ds,
+    G^{a,b}_c(h, k) &= \frac{1}{\ell_c^{\,s}}\int\Big(a^2\langle D_sh, v\rangle\langle D_sk, v\rangle \\
+    &\qquad + b^2\langle D_sh, n\rangle\langle D_sk, n\rangle\Big)\,ds,
 
 with :math:`v = D_sc` the unit tangent, the normal part :math:`\langle D_sh, n\rangle\langle D_sk, n\rangle` read in
 :math:`\mathbb R^d` as :math:`\langle D_sh, D_sk\rangle - \langle D_sh, v\rangle\langle D_sk, v\rangle`, and
@@ -14,17 +14,21 @@ with :math:`v = D_sc` the unit tangent, the normal part :math:`\langle D_sh, n\r
 On a polygon with edges :math:`e_i` and a velocity with edge differences :math:`w_i = \delta h_i`, :math:`D_sh` is
 constant on each edge, so the metric is a sum over the edges,
 
-.. math::  G^{a,b}_c(h, h) = \frac{1}{\ell_c^{\,s}}\sum_i w_i^TM(e_i)w_i,\qquad
-           M(e) = \frac{1}{|e|}\Big(b^2I + (a^2 - b^2)\frac{ee^T}{|e|^2}\Big),
+.. math::
+
+    G^{a,b}_c(h, h) &= \frac{1}{\ell_c^{\,s}}\sum_i w_i^TM(e_i)w_i, \\
+    M(e) &= \frac{1}{|e|}\Big(b^2I + (a^2 - b^2)\frac{ee^T}{|e|^2}\Big),
 
 a ``d x d`` weight per edge, of degree :math:`-1` in :math:`e` (the trace of reparametrization invariance).  The
 geodesic equation is the Euler-Lagrange equation of :math:`\frac12G^{a,b}_c(u, u)` in the edges: the vertex
 equation is :math:`\delta^T(\cdot) = 0`, and the kernel of :math:`\delta^T` is the constant edge fields (closed
 polygons) or zero (open ones), so on every edge
 
-.. math::  M_i\dot w_i = \lambda + \partial_eL_i - \dot M_iw_i
-           \;\Big[{}+ \frac{\dot\ell_c}{\ell_c}M_iw_i - \frac{L}{\ell_c}v_i\ \text{ if } s = 1\Big],
-           \qquad \sum_i\dot w_i = 0 \text{ (closed)},
+.. math::
+
+    M_i\dot w_i &= \lambda + \partial_eL_i - \dot M_iw_i \\
+    &\quad \Big[{}+ \frac{\dot\ell_c}{\ell_c}M_iw_i - \frac{L}{\ell_c}v_i\ \text{ if } s = 1\Big], \\
+    \textstyle\sum_i\dot w_i &= 0 \text{ (closed)},
 
 with :math:`L_i = \frac12w_i^TM_iw_i`, :math:`L = \sum_iL_i`, one multiplier :math:`\lambda \in \mathbb R^d` for all
 the edges of a closed polygon (a ``d x d`` solve) and none for an open one; the acceleration of the vertices is the

@@ -24,7 +24,8 @@ def self_intersection(t):
 
     .. math::
 
-        c^1 = -c^3 = (\sin t, 0), \qquad c^2 = -c^4 = (0, \cos t).
+        c^1 = -c^3 &= (\sin t, 0), \\
+        c^2 = -c^4 &= (0, \cos t).
 
     Its acceleration is :math:`c_{tt} = -c`.  It self-intersects at the multiples of
     :math:`\pi/2` and has winding number :math:`\operatorname{sgn}\sin 2t` otherwise.

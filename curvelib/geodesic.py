@@ -2,8 +2,8 @@ r"""The geodesic equation on piecewise linear curves (Theorem 4.8) and shooting.
 
 .. math::
 
-    c_{tt} = G_c(c, c_t)\,c_t - \tfrac12 G_c(c_t, c_t)\,c
-             + D_s^{-1}\pi_0\Big(\frac{\langle e^i, \delta u^i\rangle \delta u^i
+    c_{tt} &= G_c(c, c_t)\,c_t - \tfrac12 G_c(c_t, c_t)\,c \\
+           &\quad + D_s^{-1}\pi_0\Big(\frac{\langle e^i, \delta u^i\rangle \delta u^i
                                  - \frac12|\delta u^i|^2 e^i}{(\ell^i)^3}\Big)
 
 with edges :math:`e^i = c^{i+1}-c^i` and :math:`\delta u^i = c_t^{i+1}-c_t^i`.

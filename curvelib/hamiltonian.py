@@ -2,9 +2,9 @@ r"""Hamilton's equations with the extended cometric on all of :math:`\mathcal P^
 
 .. math::
 
-    H(c, \alpha) = \tfrac12 K_c(\alpha, \alpha), \qquad
-    c_t = \partial_\alpha H = \check K_c\alpha, \qquad
-    \alpha_t = -\partial_c H .
+    H(c, \alpha) &= \tfrac12 K_c(\alpha, \alpha), \\
+    c_t &= \partial_\alpha H = \check K_c\alpha, \\
+    \alpha_t &= -\partial_c H .
 
 With :math:`\alpha' = \alpha - \bar\alpha` and the cumulative sums
 :math:`A^m = \sum_{j \le m}\alpha'^j` (which do not depend on ``c``), the cometric of

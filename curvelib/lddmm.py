@@ -3,7 +3,10 @@ r"""Landmark LDDMM with a Gaussian kernel, for contrast with the :math:`H^1` met
 The LDDMM cometric of Lemma 6.3 with the scalar Gaussian kernel
 :math:`\mathbf k^H(x, y) = \exp(-|x-y|^2/(2\sigma^2))\,I_d` gives the Hamiltonian
 
-.. math:: H(q, p) = \tfrac12\sum_{i,j} k_{ij}\langle p^i, p^j\rangle, \qquad k_{ij} = e^{-|q^i-q^j|^2/(2\sigma^2)},
+.. math::
+
+    H(q, p) &= \tfrac12\sum_{i,j} k_{ij}\langle p^i, p^j\rangle, \\
+    k_{ij} &= e^{-|q^i-q^j|^2/(2\sigma^2)},
 
 with :math:`\dot q = \partial_p H = k\,p` and
 :math:`\dot p^i = -\partial_{q^i}H = \frac1{\sigma^2}\sum_j k_{ij}\langle p^i,p^j\rangle (q^i - q^j)`.

@@ -144,7 +144,10 @@ def cometric(c, alpha, beta, *, closed: bool = True, a=None, b=None, scale_invar
     r"""The cometric :math:`G_c^{-1}(\alpha, \beta)` of Theorem 3.5 (``a``, ``b``, ``scale_invariant``: as in
     :func:`metric`; then :math:`\langle\alpha, K\beta\rangle` with :func:`velocity`).
 
-    .. math:: G^{-1}_c(\alpha,\beta) = \sum_{i,j}\big(\lambda^1\lambda^{\max(i,j)} - \lambda^i\lambda^j\big)\langle\alpha^i,\beta^j\rangle
+    .. math::
+
+        G^{-1}_c(\alpha,\beta) &= \sum_{i,j}\big(\lambda^1\lambda^{\max(i,j)} - \lambda^i\lambda^j\big) \\
+                               &\qquad \cdot\langle\alpha^i,\beta^j\rangle
 
     evaluated in O(n) as :math:`\ell_c\sum_k \ell^k\langle a^k, b^k\rangle` with
     :math:`a = (D_s^*)^{-1}\alpha/ds` (proof of Theorem 3.5, Lemma B.2).  For an open polygon
@@ -194,9 +197,9 @@ def extended_cometric(c, *, closed: bool = True) -> np.ndarray:
 
     .. math::
 
-        K_{ij} = \lambda^1\lambda^{\max(i,j)} - \lambda^i\lambda^j
-                 + \frac{\kappa^1}{n}(\lambda^i+\lambda^j) - \frac{\lambda^1}{n}(\kappa^i+\kappa^j)
-                 - \frac{(\kappa^1)^2}{n^2} + \frac{\lambda^1}{n^2}\sum_k k^2\ell^k
+        K_{ij} &= \lambda^1\lambda^{\max(i,j)} - \lambda^i\lambda^j \\
+               &\quad + \frac{\kappa^1}{n}(\lambda^i+\lambda^j) - \frac{\lambda^1}{n}(\kappa^i+\kappa^j) \\
+               &\quad - \frac{(\kappa^1)^2}{n^2} + \frac{\lambda^1}{n^2}\sum_k k^2\ell^k
 
     with :math:`\lambda^i=\sum_{j\ge i}\ell^j`, :math:`\kappa^i=\sum_{j\ge i} j\ell^j`
     (1-based indices as in the paper).  Then

@@ -2,8 +2,9 @@ r"""The geodesic equation of Theorem 2.8 for smooth closed curves, evaluated spe
 
 .. math::
 
-    c_{tt} = G_c(c, c_t)\,c_t - \tfrac12 G_c(c_t, c_t)\,c
-             + D_s^{-1}\pi_0\Big(\langle D_s c, D_s c_t\rangle D_s c_t - \tfrac12|D_s c_t|^2 D_s c\Big)
+    c_{tt} &= G_c(c, c_t)\,c_t - \tfrac12 G_c(c_t, c_t)\,c \\
+           &\quad + D_s^{-1}\pi_0\Big(\langle D_s c, D_s c_t\rangle D_s c_t \\
+           &\qquad - \tfrac12|D_s c_t|^2 D_s c\Big)
 
 on curves sampled at the grid :math:`\theta_j = 2\pi j/m`, with :math:`D_s = \partial_\theta/|c_\theta|`,
 :math:`G_c(h,k) = \frac1{\ell_c}\int\langle D_s h, D_s k\rangle\,ds`,

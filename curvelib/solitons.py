@@ -48,9 +48,9 @@ def pair_momentum(c, h, k_theta, order: int = 10, *, closed: bool = True) -> flo
 
     .. math::
 
-        G_c(h,k) = \frac1{\ell_c}\int_{S^1}\frac{\langle h_\theta, k_\theta\rangle}{|c_\theta|}\,d\theta
-                 = \frac1{\ell_c}\sum_i \frac{\Delta\theta}{\ell^i}\int_{\theta^i}^{\theta^{i+1}}
-                   \langle h_\theta, k_\theta\rangle\,d\theta
+        G_c(h,k) &= \frac1{\ell_c}\int_{S^1}\frac{\langle h_\theta, k_\theta\rangle}{|c_\theta|}\,d\theta \\
+                 &= \frac1{\ell_c}\sum_i \frac{\Delta\theta}{\ell^i} \\
+                 &\qquad \cdot\int_{\theta^i}^{\theta^{i+1}}\langle h_\theta, k_\theta\rangle\,d\theta
 
     (:math:`|c_\theta| = \ell^i/\Delta\theta` on edge ``i``), with the integrals over each edge
     computed by ``order``-point Gauss-Legendre quadrature.  For a piecewise linear ``h``,

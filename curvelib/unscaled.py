@@ -1,15 +1,20 @@
 r"""The :math:`H^1` metric *without* the :math:`1/\ell_c` factor, for the last remark of Section 7.
 
-.. math:: \tilde G_c(h, k) = \int_{S^1}\langle D_s h, D_s k\rangle\,ds = \ell_c\,G_c(h, k)
-          = \sum_i \frac{\langle h^{i+1}-h^i, k^{i+1}-k^i\rangle}{\ell^i}
+.. math::
+
+    \tilde G_c(h, k) &= \int_{S^1}\langle D_s h, D_s k\rangle\,ds \\
+                     &= \ell_c\,G_c(h, k) \\
+                     &= \sum_i \frac{\langle h^{i+1}-h^i, k^{i+1}-k^i\rangle}{\ell^i}
 
 (the non scale-invariant metric of the paper's introduction).  Its geodesic equation on
 polygons is derived here from the Euler-Lagrange equation of
 :math:`E = \frac12\tilde G_c(u, u)`: with :math:`\tilde M_c = \ell_c\check G_c`,
 
-.. math:: \tilde M_c\,c_{tt} = \partial_c E - (D_c\tilde M_c[u])\,u,
-   \quad \partial_c E = D_s^*\Big(-\frac{|\delta u^i|^2}{2(\ell^i)^2}e^i\Big),
-   \quad (D_c\tilde M_c[u])\,u = D_s^*\Big(-\frac{\langle e^i,\delta u^i\rangle}{(\ell^i)^2}\delta u^i\Big),
+.. math::
+
+    \tilde M_c\,c_{tt} &= \partial_c E - (D_c\tilde M_c[u])\,u, \\
+    \partial_c E &= D_s^*\Big(-\frac{|\delta u^i|^2}{2(\ell^i)^2}e^i\Big), \\
+    (D_c\tilde M_c[u])\,u &= D_s^*\Big(-\frac{\langle e^i,\delta u^i\rangle}{(\ell^i)^2}\delta u^i\Big),
 
 solved on :math:`\mathcal P^1_0` by :math:`c_{tt} = \check K_c(\cdot)/\ell_c`, all O(n).  In the plane
 its geodesics are also known in closed form (flat metric :math:`2|\delta x|^2` on the cone of

@@ -13,8 +13,16 @@ angle :math:`\varphi_i = \lambda\Delta\theta_i`, :math:`\Delta\theta_i \in (-\pi
 to the second (going round the other way is never shorter); if every :math:`|\varphi_i| < \pi` the straight segment
 (unscaled) or the great circle with a linear :math:`\log|Q|` (scaled) stays inside the developed wedges, and
 
-.. math::  d^2 = \sum_i\rho_{0i}^2 + \rho_{1i}^2 - 2\rho_{0i}\rho_{1i}\cos\varphi_i,\qquad
-           d = 2a\sqrt{\log^2\frac{|Q_1|}{|Q_0|} + \arccos^2\frac{\sum_i\rho_{0i}\rho_{1i}\cos\varphi_i}{|Q_0||Q_1|}}.
+.. math::
+
+    d^2 = \sum_i\rho_{0i}^2 + \rho_{1i}^2 - 2\rho_{0i}\rho_{1i}\cos\varphi_i
+
+(unscaled), and (scaled)
+
+.. math::
+
+    d &= 2a\sqrt{\log^2\frac{|Q_1|}{|Q_0|} + \arccos^2 F}, \\
+    F &= \frac{\sum_i\rho_{0i}\rho_{1i}\cos\varphi_i}{|Q_0||Q_1|}.
 
 For :math:`a = b` (:math:`\lambda = \frac12`) these are the open-curve formulas of Section 7 with their explicit
 signs.  A turn with :math:`|\varphi_i| \ge \pi` (possible for :math:`b > 2a`) sends the segment through the cone's

@@ -52,10 +52,12 @@ def exact_smooth_geodesic(curve, velocity, t, m: int = 2**14, *, closed: bool = 
     Open curves (``closed=False``): on :math:`[0, 2\pi]` the lift is unconstrained and the
     geodesic is :math:`w(t) = a(t)w_0 + b(t)\delta w_0` (see :func:`exact_planar_geodesic`), so
 
-    .. math:: c(t) = a^2 c_0 + ab\,h + \tfrac12 b^2\int_0^\theta \frac{h_\theta^2}{2c_{0,\theta}}\,d\theta
-              \quad(\text{complex products}),
+    .. math::
 
-    free of the sign of the square root.  The derivatives come from Chebyshev interpolants of
+        c(t) &= a^2 c_0 + ab\,h \\
+             &\quad + \tfrac12 b^2\int_0^\theta \frac{h_\theta^2}{2c_{0,\theta}}\,d\theta
+
+    (products of complex numbers), free of the sign of the square root.  The derivatives come from Chebyshev interpolants of
     ``curve`` and ``velocity`` (degree 256, spectrally accurate for analytic data), the integrals
     from 8-point Gauss-Legendre quadrature on each of the ``m`` grid cells.
 

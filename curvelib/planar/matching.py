@@ -23,7 +23,10 @@ distances of the Stiefel manifold and of the oriented Grassmannian, not their ge
 that crosses the line ``x = i`` (vertex ``i`` of the first polygon) at ``y_i`` crosses column ``i`` with
 :math:`dx_j \propto W_{ij}^2dy_j` in its cells (Cauchy-Schwarz), and is worth
 
-.. math::  F = \sum_i\sqrt{Q_i(y_{i+1}) - Q_i(y_i)},\qquad Q_i(y) = \int_0^yW_{i\lfloor t\rfloor}^2\,dt,
+.. math::
+
+    F &= \sum_i\sqrt{Q_i(y_{i+1}) - Q_i(y_i)}, \\
+    Q_i(y) &= \int_0^yW_{i\lfloor t\rfloor}^2\,dt,
 
 a function of ``k1 + 1`` numbers, concave between the corners (where a ``y_i`` is an integer).  Its terms have the
 quadrangle property (:func:`curvelib.planar._compiled_matching.band_columns`), so the best grid paths from two

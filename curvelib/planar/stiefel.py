@@ -10,8 +10,12 @@ Hüper 2022, Section 3).  Write a velocity :math:`\Delta` at :math:`Y_0` as
 :math:`\Delta = Y_0A + QB` with :math:`A = Y_0^T\Delta = aJ` skew and ``Q`` an orthonormal basis
 of the rest; then
 
-.. math:: Y(t) = [Y_0\ Q]\,\exp\Big(t\begin{bmatrix}2A & -B^T\\ B & 0\end{bmatrix}\Big)
-          \begin{bmatrix}I\\0\end{bmatrix}\exp(-tA), \qquad |\Delta|^2 = 2a^2 + |B|^2 .
+.. math::
+
+    Y(t) &= [Y_0\ Q]\,\exp\Big(t\begin{bmatrix}2A & -B^T\\ B & 0\end{bmatrix}\Big)
+            \begin{bmatrix}I\\0\end{bmatrix} \\
+         &\quad \cdot \exp(-tA), \\
+    |\Delta|^2 &= 2a^2 + |B|^2 .
 
 The 4x4 skew exponent is :math:`L_u + R_v` in quaternions (:mod:`._quaternions`) with
 :math:`u_1 = v_1 = a` and :math:`(u_2, u_3, v_2, v_3) = \frac12(B_{00}-B_{11}, B_{01}+B_{10}, B_{00}+B_{11}, B_{10}-B_{01})`,

@@ -144,8 +144,9 @@ def test_page_at_phone_width(phone, site, doc):
 
 @pytest.mark.parametrize("doc", toc_pages())
 def test_formulas_tables_and_controls_fit_a_phone(phone, site, doc):
-    """At 390 px: every display formula lies within the content column (a wide one scrolls inside its own
-    box), every table wider than its box can scroll, and every animation control lies inside the viewport."""
+    """At 390 px: every display formula fits the content column whole (neither reaching past it nor scrolling
+    inside its own box: a long one is split into lines), every table wider than its box can scroll, and every
+    animation control lies inside the viewport."""
     phone.goto(f"{site}/{doc}.html", wait_until="load")
     if phone.locator(".math").count():
         phone.wait_for_function("window.MathJax && MathJax.startup && MathJax.startup.promise", timeout=20000)
@@ -153,8 +154,11 @@ def test_formulas_tables_and_controls_fit_a_phone(phone, site, doc):
     result = phone.evaluate("""() => {
         const col = document.querySelector('article') || document.querySelector('main');
         const right = col.getBoundingClientRect().right + 1, width = document.documentElement.clientWidth + 1;
+        // wider than the column, or cut at its own box's edge (MathJax lets it scroll inside: the reader sees
+        // a formula cut off and has to swipe it)
         const formulas = Array.from(document.querySelectorAll('mjx-container[display="true"]'))
-            .filter(m => m.getBoundingClientRect().right > right).map(m => m.textContent.slice(0, 40));
+            .filter(m => m.getBoundingClientRect().right > right || m.scrollWidth > m.clientWidth + 1)
+            .map(m => m.textContent.slice(0, 40));
         const tables = Array.from(document.querySelectorAll('table')).filter(t => t.scrollWidth > t.clientWidth + 1)
             .filter(t => !['auto', 'scroll'].includes(getComputedStyle(t).overflowX) &&
                          !['auto', 'scroll'].includes(getComputedStyle(t.parentElement).overflowX))
