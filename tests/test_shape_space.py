@@ -266,22 +266,15 @@ def test_a_matrix_of_outlines_with_different_numbers_of_points(rng):
         cl.distance_matrix(shapes, modulo_rotations=True, modulo_reparametrization=True)
 
 
-def test_the_mean_modulo_reparametrization_descends_along_its_gradient():
-    """The Karcher step modulo reparametrization: its gradient (the registered logarithms projected on the mean's
-    edges, sqrt(tau) per piece) against central differences of the sum of squared shape-space distances along a
-    random horizontal direction (a projection by tau instead of sqrt(tau) is off by a factor of 5 here); the mean of
-    cells with different numbers of vertices lowers that sum below the medoid's and below that of the mean of their
-    24-gons without the quotient; its distances are those of curvelib.distance; tangent PCA runs on its tangents."""
+def _slope_of_the_sum(Y, r, cells, tangents, seed):
+    """Half the sum of squared shape-space distances (every quotient) from the polygon of the frame ``Y`` (radius
+    ``r``) to ``cells``: its central difference along a random horizontal direction at ``Y``, and the slope that the
+    logarithms ``tangents`` (``(m, k, 2)``) predict, ``-<sum of logs, V>_G`` (G = 2 |dY|^2 on frames)."""
     from curvelib import statistics as st
     from curvelib.planar.stiefel import stiefel_exp
 
-    outlines, _, _ = cl.datasets.load_cells()
-    cells = [cl.resample(outlines[i], 24 + 4 * i) for i in range(5)]
     options = dict(modulo_rotations=True, modulo_scaling=True, modulo_reparametrization=True)
-    start = st.frechet_mean(cells, modulo_reparametrization=True, max_iter=3)
-    Y, r = start.frame, start.radius
-    rng = np.random.default_rng(0)
-    V = rng.normal(size=Y.shape)
+    V = np.random.default_rng(seed).normal(size=Y.shape)
     V -= Y @ (Y.T @ V + V.T @ Y) / 2                                  # tangent: Y^T V skew
     turn = Y @ np.array([[0.0, -1.0], [1.0, 0.0]])
     V -= turn * np.sum(turn * V) / np.sum(turn * turn)                # horizontal: no rotation
@@ -291,7 +284,23 @@ def test_the_mean_modulo_reparametrization_descends_along_its_gradient():
 
     eps = 1e-4
     central = (half_sum(stiefel_exp(Y, eps * V)([1.0])[0]) - half_sum(stiefel_exp(Y, -eps * V)([1.0])[0])) / (2 * eps)
-    predicted = -2 * np.sum(start.tangents * V)                       # G = 2 |dY|^2 on frames
+    return central, -2 * np.sum(tangents * V)
+
+
+def test_the_mean_modulo_reparametrization_descends_along_its_gradient():
+    """The Karcher step modulo reparametrization: its gradient (the registered logarithms projected on the mean's
+    edges, sqrt(tau) per piece) against central differences of the sum of squared shape-space distances along a
+    random horizontal direction (a projection by tau instead of sqrt(tau) is off by a factor of 5 here); the mean of
+    cells with different numbers of vertices lowers that sum below the medoid's and below that of the mean of their
+    24-gons without the quotient; its distances are those of curvelib.distance; tangent PCA runs on its tangents."""
+    from curvelib import statistics as st
+
+    outlines, _, _ = cl.datasets.load_cells()
+    cells = [cl.resample(outlines[i], 24 + 4 * i) for i in range(5)]
+    options = dict(modulo_rotations=True, modulo_scaling=True, modulo_reparametrization=True)
+    start = st.frechet_mean(cells, modulo_reparametrization=True, max_iter=3)
+    Y, r = start.frame, start.radius
+    central, predicted = _slope_of_the_sum(Y, r, cells, start.tangents, seed=0)
     assert central == pytest.approx(predicted, rel=0.02), (central, predicted)
     # the mean, at a loose tolerance (its vertices keep sliding slowly along it: the sum falls by 1e-5 per step)
     mean = st.frechet_mean(cells, modulo_reparametrization=True, tol=2e-3, max_iter=60)
@@ -315,7 +324,6 @@ def test_the_mean_gradient_carries_the_sign_of_each_row_of_the_frame():
     made the Karcher iteration climb after a few steps)."""
     from curvelib import statistics as st
     from curvelib._routes import parse_options
-    from curvelib.planar.stiefel import stiefel_exp
 
     outlines, _, _ = cl.datasets.load_cells()
     cells = [cl.resample(outlines[i], 20 + 4 * i) for i in range(3)]
@@ -330,19 +338,7 @@ def test_the_mean_gradient_carries_the_sign_of_each_row_of_the_frame():
     (at_Y, _, _, _), _ = st._registered_logs(geometry, Y, r, polygons, parsed, "sweep", None)
     (at_flipped, _, _, _), _ = st._registered_logs(geometry, flip * Y, r, polygons, parsed, "sweep", None)
     np.testing.assert_allclose(at_flipped, flip * at_Y, atol=1e-12)
-    rng = np.random.default_rng(1)
-    V = rng.normal(size=Y.shape)
-    V -= Y @ (Y.T @ V + V.T @ Y) / 2                                  # tangent: Y^T V skew
-    turn = Y @ np.array([[0.0, -1.0], [1.0, 0.0]])
-    V -= turn * np.sum(turn * V) / np.sum(turn * turn)                # horizontal: no rotation
-
-    def half_sum(frame):
-        return 0.5 * sum(cl.distance(st.polygon_of_frame(frame, r), c, **options) ** 2 for c in cells)
-
-    eps = 1e-4
-    Yf, Vf = flip * Y, flip * V
-    central = (half_sum(stiefel_exp(Yf, eps * Vf)([1.0])[0]) - half_sum(stiefel_exp(Yf, -eps * Vf)([1.0])[0])) / (2 * eps)
-    predicted = -2 * np.sum(at_flipped.sum(axis=0) * Vf)             # G = 2 |dY|^2 on frames
+    central, predicted = _slope_of_the_sum(flip * Y, r, cells, at_flipped, seed=1)
     assert central == pytest.approx(predicted, rel=0.02), (central, predicted)
 
 
