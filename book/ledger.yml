@@ -74,7 +74,8 @@ rows:
             tests/test_shape_space.py::test_an_iteration_whose_steps_all_raise_the_sum_stalls_at_the_last_mean]
     chapter: shape_space
     mutants: [column-sums-unsquared, best-crossing-weights-swapped, reversal-never-searched,
-              registered-at-uniform-parameters, cell-sign-fixed, band-best-choice-wrong-way, grid-values-short-by-one]
+              registered-at-uniform-parameters, cell-sign-fixed, band-best-choice-wrong-way, grid-values-short-by-one,
+              narrow-scan-skips-the-last-candidate]
   - paper: [Theorem 3.5]
     statement: metric, momentum and cometric of polygons
     check: metric

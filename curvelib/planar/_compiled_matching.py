@@ -239,6 +239,10 @@ def column_value(C, y):
     return total
 
 
+#: Points of a column that :func:`_band_step` scans directly instead of dividing further.
+NARROW = 4
+
+
 @_jit
 def _band_step(C, r, Qg, filled, i, lo_a, hi_a, lo_b, hi_b, E, P, values, stack):
     r"""One column of :func:`band_columns`: ``E[i + 1, b2] = max_b E[i, b] + sqrt(Q_i(b2 / r) - Q_i(b / r))`` over
@@ -264,6 +268,19 @@ def _band_step(C, r, Qg, filled, i, lo_a, hi_a, lo_b, hi_b, E, P, values, stack)
     while top:
         top -= 1
         left, right, first, last = stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3]
+        if right - left < NARROW:
+            # a few points left: each scanned over all of its candidates (the same best, the leftmost: the
+            # neighbours' bound only skips candidates that cannot win), cheaper than dividing further
+            for mid in range(left, right + 1):
+                top_q = row[mid]
+                best, where = -np.inf, first
+                for b in range(first, min(last, mid) + 1):
+                    value = E[i, b] + math.sqrt(max(top_q - row[b], 0.0))
+                    if value > best:
+                        best, where = value, b
+                E[i + 1, mid] = best
+                P[i + 1, mid] = where
+            continue
         mid = (left + right) // 2
         end = min(last, mid) + 1
         top_q = row[mid]

@@ -226,6 +226,9 @@ MUTANTS = [
     Mutant("ascent-skips-on-one-neighbour", "the ascent skips a settled crossing when its lower neighbour has not moved, "
            "whatever the upper one did", "planar/_compiled_matching.py",
            "if not (settled[i] > moved[i - 1] and settled[i] > moved[i + 1]):", "if not (settled[i] > moved[i - 1]):"),
+    Mutant("narrow-scan-skips-the-last-candidate", "the direct scan of a narrow column stops one candidate short "
+           "of the neighbours' bound", "planar/_compiled_matching.py",
+           "for b in range(first, min(last, mid) + 1):", "for b in range(first, min(last, mid)):"),
     Mutant("grid-values-short-by-one", "the screening's shared grid values of a column stop one point short of the "
            "band (the programme reads a stale or unset value)", "planar/_compiled_matching.py",
            "    for b in range(filled[i, 1] + 1, hi_b + 1):", "    for b in range(filled[i, 1] + 1, hi_b):"),
