@@ -480,6 +480,39 @@ def bench_shape_space(sizes=(32, 64, 128), pairs=10, growth=(32, 64, 128, 256, 5
           + f"; fitted exponent {exponent:.2f}")
 
 
+def bench_shape_space_mean(groups=5, cells=5):
+    print("\n## the mean modulo reparametrization (curvelib.frechet_mean), tol 1e-3: random groups of cells of 28, 32 "
+          "and 36 points; the step length of Barzilai-Borwein (default) beside the plain Karcher step (LONGEST_STEP = 1)")
+    from curvelib import statistics as st
+
+    outlines, _, _ = cl.datasets.load_cells()
+    rng = np.random.default_rng(4)
+    print(f"{'group':>6} {'steps':>6} {'evaluations':>12} {'s':>6} {'sum':>10}   {'plain steps':>12} {'evaluations':>12} "
+          f"{'s':>6} {'sum':>10} {'evaluations ratio':>18}")
+    plain, longest = st._registered_logs, st.LONGEST_STEP
+    for g in range(groups):
+        pick = rng.choice(len(outlines), cells, replace=False)
+        shapes = [cl.resample(outlines[i], 28 + 4 * (k % 3)) for k, i in enumerate(pick)]
+        row = []
+        for cap in (longest, 1.0):
+            calls = [0]
+
+            def counted(*args, calls=calls):
+                calls[0] += 1
+                return plain(*args)
+
+            st._registered_logs, st.LONGEST_STEP = counted, cap
+            try:
+                t0 = time.perf_counter()
+                res = cl.frechet_mean(shapes, modulo_reparametrization=True, tol=1e-3, max_iter=300)
+                seconds = time.perf_counter() - t0
+            finally:
+                st._registered_logs, st.LONGEST_STEP = plain, longest
+            row.append((res.iterations, calls[0], seconds, float(np.sum(res.distances**2)), res.status))
+        (i1, e1, s1, d1, _), (i2, e2, s2, d2, _) = row
+        print(f"{g:>6} {i1:>6} {e1:>12} {s1:>6.1f} {d1:>10.6f}   {i2:>12} {e2:>12} {s2:>6.1f} {d2:>10.6f} {e2 / e1:>18.2f}")
+
+
 def _lift_parts(c):
     """The complex edges and the length of a closed planar polygon (the arguments of matching.unit_lift)."""
     z = c[:, 0] + 1j * c[:, 1]
@@ -578,6 +611,7 @@ def main():
     bench_cells(full=not args.quick)
     bench_shape_space((32,) if args.quick else (32, 64, 128), 4 if args.quick else 10,
                       (32, 64) if args.quick else (32, 64, 128, 256, 512, 1024), 1 if args.quick else 3)
+    bench_shape_space_mean(2 if args.quick else 5)
     bench_widget()
 
 

@@ -38,8 +38,8 @@ from .planar.shape_space import reparametrization_route
 from .planar.signs import Sweep
 from .planar.stiefel import stiefel_exp
 
-__all__ = ["frechet_mean", "FrechetMean", "STEP_HALVINGS", "tangent_pca", "TangentPCA", "knn_classify", "procrustes_distance_matrix",
-           "classical_mds"]
+__all__ = ["frechet_mean", "FrechetMean", "STEP_HALVINGS", "LONGEST_STEP", "tangent_pca", "TangentPCA",
+           "knn_classify", "procrustes_distance_matrix", "classical_mds"]
 
 
 def _frames(shapes, closed):
@@ -167,6 +167,8 @@ class _OpenRotations:
 #: The geometry of each quotient by the route of its distance (:mod:`curvelib._routes`).
 #: Halvings of a Karcher step that raises the sum of squared distances before :func:`frechet_mean` reports "stalled".
 STEP_HALVINGS = 8
+#: Modulo reparametrization, the longest step tried, in mean logarithms (the Barzilai-Borwein length, capped).
+LONGEST_STEP = 8.0
 
 GEOMETRIES = {"grassmann": _ClosedRotations, "open modulo rotations": _OpenRotations}
 
@@ -263,7 +265,9 @@ def frechet_mean(shapes, *, closed: bool = True, modulo_scaling: bool = True, mo
         quotient with discrete choices (the alignments may change from step to step); it says so.  Each
         step lowers the sum of squared distances (a step that raises it is halved, status ``"stalled"`` if
         no fraction lowers it); modulo reparametrization each shape's last registration is measured beside
-        the search's new ones, so a small step cannot jump to a worse registration.
+        the search's new ones, so a small step cannot jump to a worse registration, and a step's length is
+        the Barzilai-Borwein one of the last two gradients (between 1 and :data:`LONGEST_STEP` mean
+        logarithms: a full step creeps along the directions that slide the mean's vertices along it).
 
     Examples
     --------
@@ -345,6 +349,7 @@ def frechet_mean(shapes, *, closed: bool = True, modulo_scaling: bool = True, mo
     status, norm = "not_converged", np.inf
     state = logs(Y_mu, r_mu)
     accept()
+    previous = None                                 # the last mean and its mean logarithm
     for iteration in range(1, max_iter + 1):
         dY, rho, dist, shifts = state
         step, step_r = dY.mean(axis=0), float(rho.mean())
@@ -355,6 +360,14 @@ def frechet_mean(shapes, *, closed: bool = True, modulo_scaling: bool = True, mo
         # a step along the mean logarithm (a horizontal geodesic), halved until it lowers the sum of squared
         # distances: the alignments are discrete choices, so a full step can land where they jump and the sum rises
         cost, fraction = float(np.sum(dist**2)), 1.0
+        if modulo_reparametrization and previous is not None:
+            # the directions that slide the mean's vertices along it are nearly flat, and a full step creeps along
+            # them: the Barzilai-Borwein length <s, s>/<s, y> of the last move s and the change y of the gradient
+            moved, turned = Y_mu - previous[0], previous[1] - step
+            curvature = float(np.sum(moved * turned))
+            if curvature > 0:
+                fraction = min(max(float(np.sum(moved * moved)) / curvature, 1.0), LONGEST_STEP)
+        previous = (Y_mu, step)
         for _ in range(STEP_HALVINGS + 1):
             Y_new, r_new = geometry.exp(Y_mu, fraction * step), r_mu * float(np.exp(fraction * step_r))
             trial = logs(Y_new, r_new)
