@@ -164,12 +164,12 @@ class _OpenRotations:
         return Y * np.cos(speed) + dY * (np.sin(speed) / speed if speed > 0 else 1.0)
 
 
-#: The geometry of each quotient by the route of its distance (:mod:`curvelib._routes`).
 #: Halvings of a Karcher step that raises the sum of squared distances before :func:`frechet_mean` reports "stalled".
 STEP_HALVINGS = 8
 #: Modulo reparametrization, the longest step tried, in mean logarithms (the Barzilai-Borwein length, capped).
 LONGEST_STEP = 8.0
 
+#: The geometry of each quotient by the route of its distance (:mod:`curvelib._routes`).
 GEOMETRIES = {"grassmann": _ClosedRotations, "open modulo rotations": _OpenRotations}
 
 
