@@ -194,6 +194,12 @@ def test_the_compiled_kernels_are_their_references(rng):
                         for s in range(r * k2)]
             gap = (cm.straight_angles(first, second, r) - np.array(expected)) % np.pi
             assert np.minimum(gap, np.pi - gap).max() < 1e-12
+    # their order by buckets: spread keys, repeated ones (parallel edges) and keys crowded into one bucket
+    for keys in (rng.uniform(0, np.pi, 130), np.repeat(rng.uniform(0, np.pi, 20), 3), 1e-3 * rng.uniform(0, 1, 40),
+                 np.array([0.0, np.pi - 1e-15, 0.0, 1.0])):
+        order = np.empty(len(keys), np.int64)
+        cm._bucket_argsort(keys, order, np.pi, np.empty(len(keys) + 1, np.int64), np.empty(len(keys), np.int64))
+        assert np.array_equal(np.sort(order), np.arange(len(keys))) and np.array_equal(keys[order], np.sort(keys))
 
 
 @pytest.mark.parametrize("closed", [True, False])

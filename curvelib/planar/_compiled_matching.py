@@ -128,6 +128,35 @@ def path_value(A, B, x, y, rotations):
 
 
 @_jit
+def _bucket_argsort(keys, order, span, first, place):
+    """Write into ``order`` the permutation that sorts ``keys`` (``(n,)``, in ``[0, span)``; ``first`` ``(n + 1,)`` and
+    ``place`` ``(n,)`` workspace): one bucket per key, each bucket's few keys sorted by insertion (stable), O(n) for
+    spread keys against the heapsort's O(n log n) (the straight paths' keys are spread over ``[0, pi)``)."""
+    n = keys.shape[0]
+    scale = n / span
+    for b in range(n + 1):
+        first[b] = 0
+    for c in range(n):
+        first[min(max(int(keys[c] * scale), 0), n - 1) + 1] += 1
+    for b in range(n):
+        first[b + 1] += first[b]
+        place[b] = first[b]
+    for c in range(n):
+        b = min(max(int(keys[c] * scale), 0), n - 1)
+        order[place[b]] = c
+        place[b] += 1
+    for b in range(n):
+        for m in range(first[b] + 1, first[b + 1]):
+            c = order[m]
+            key = keys[c]
+            k = m - 1
+            while k >= first[b] and keys[order[k]] > key:
+                order[k + 1] = order[k]
+                k -= 1
+            order[k + 1] = c
+
+
+@_jit
 def straight_angles(A, B, r):
     r"""The best angle (:func:`path_value`) of the straight path from ``(0, s / r)`` to ``(k1, s / r + k2)`` for every
     start ``0 <= s < r k2`` (``(r k2,)``).
@@ -148,6 +177,7 @@ def straight_angles(A, B, r):
     w = np.empty(cap, np.complex128)
     keys = np.empty(cap)
     order = np.empty(cap, np.int64)
+    first, place = np.empty(cap + 1, np.int64), np.empty(cap, np.int64)
     scale = math.sqrt(k1 * k2)                                    # sqrt(dx dy) = sqrt(k1 k2) dt on the straight path
     for s in range(r * k2):
         y0 = s / r
@@ -178,9 +208,10 @@ def straight_angles(A, B, r):
             if ty <= t1:
                 j_next += 1
             t0 = t1
-        # best_angle's sweep, comparing squared moduli (no square root per turn): only the angle's bin is used
-        # here, while best_angle's values enter every matching and keep its comparisons of moduli
-        _argsort(keys[:n], order[:n])
+        # best_angle's sweep, its order by buckets (the keys of about k1 + k2 pieces spread over [0, pi)), comparing
+        # squared moduli (no square root per turn): only the angle's bin is used here, while best_angle's values
+        # enter every matching and keep its comparisons of moduli
+        _bucket_argsort(keys[:n], order[:n], math.pi, first, place)
         S = 0j
         for c in range(n):
             S += w[c]

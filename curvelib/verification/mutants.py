@@ -229,6 +229,9 @@ MUTANTS = [
     Mutant("narrow-scan-skips-the-last-candidate", "the direct scan of a narrow column stops one candidate short "
            "of the neighbours' bound", "planar/_compiled_matching.py",
            "for b in range(first, min(last, mid) + 1):", "for b in range(first, min(last, mid)):"),
+    Mutant("bucket-sort-leaves-the-last-of-a-bucket", "the order by buckets of the straight paths' keys never moves "
+           "the last key of a bucket into place", "planar/_compiled_matching.py",
+           "        for m in range(first[b] + 1, first[b + 1]):", "        for m in range(first[b] + 1, first[b + 1] - 1):"),
     Mutant("grid-values-short-by-one", "the screening's shared grid values of a column stop one point short of the "
            "band (the programme reads a stale or unset value)", "planar/_compiled_matching.py",
            "    for b in range(filled[i, 1] + 1, hi_b + 1):", "    for b in range(filled[i, 1] + 1, hi_b):"),
