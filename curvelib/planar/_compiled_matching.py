@@ -25,7 +25,7 @@ import numpy as np
 from .._compiled import _argsort
 
 __all__ = ["cell_weights", "path_pieces", "best_angle", "path_value", "straight_angles", "column_sums", "column_value",
-           "band_columns", "band_path", "screen_starts", "polish_columns", "column_path", "crossings_matching"]
+           "band_columns", "band_path", "screen_starts", "screen_runs", "polish_columns", "column_path", "crossings_matching"]
 
 _jit = numba.njit(cache=True, error_model="numpy", nogil=True)
 
@@ -437,6 +437,42 @@ def screen_starts(C, r, first, last, turn, near, width):
         stack[top, 0], stack[top, 1] = below, k
         stack[top + 1, 0], stack[top + 1, 1] = k, above
         top += 2
+    return values, paths
+
+
+@_jit
+def screen_runs(A, B, r, bins, rotations, band):
+    r"""Every start's best grid path (:func:`screen_starts`, ``r`` points per edge) for unit lifts ``A`` (``(k1,)``) and
+    ``B`` (``(k2,)``), the starts ``0 <= s < r k2`` taken in runs of one bin ``bins[s]`` (``(r k2,)``), each run at
+    the weights of its bin's rotation ``rotations[bins[s]]`` (:func:`cell_weights`, computed once per bin):
+    ``(values, paths)``, ``(r k2,)`` and ``(r k2, k1 + 1)`` (grid indices).  The first run's first path is sought
+    in the whole rectangle, each later run's within ``band`` grid points of the last path of the run before (the
+    caller's heuristic: paths at neighbouring starts and angles lie close)."""
+    k1, k2 = A.shape[0], B.shape[0]
+    M = r * k2
+    values = np.empty(M)
+    paths = np.empty((M, k1 + 1), np.int64)
+    W = np.empty((k1, k2))
+    C = np.empty((rotations.shape[0], k1, k2 + 1))
+    done = np.zeros(rotations.shape[0], np.bool_)
+    near = np.zeros(k1 + 1, np.int64)
+    width = M
+    first = 0
+    while first < M:
+        last = first
+        while last + 1 < M and bins[last + 1] == bins[first]:
+            last += 1
+        b = bins[first]
+        if not done[b]:
+            cell_weights(A, B, rotations[b], W)
+            column_sums(W, C[b])
+            done[b] = True
+        found, crossings = screen_starts(C[b], r, first, last, M, near, width)
+        values[first:last + 1] = found
+        paths[first:last + 1] = crossings
+        near = crossings[last - first] + 1
+        width = band
+        first = last + 1
     return values, paths
 
 

@@ -76,7 +76,7 @@ from ._compiled_matching import (
     crossings_matching,
     path_pieces,
     polish_columns,
-    screen_starts,
+    screen_runs,
     straight_angles,
 )
 from ._compiled_matching import path_value as compiled_path_value
@@ -247,27 +247,20 @@ def _starts(A, B, rotations):
         # angles, each screened at one angle (best paths need not cross at one weight, not at several)
         straight = straight_angles(Ac, Bc, r) % np.pi
         bins = np.floor(straight * (SCREEN_ANGLES / np.pi)).astype(np.int64) % SCREEN_ANGLES
-        lasts = np.append(np.flatnonzero(np.diff(bins) != 0), M - 1)           # the last start of each run
-        runs = zip(np.append(0, lasts[:-1] + 1), lasts)
+        angles = (np.arange(SCREEN_ANGLES) + 0.5) * (np.pi / SCREEN_ANGLES)    # each bin screened at its middle
     else:
-        runs, bins = [(0, M - 1)], np.zeros(M, np.int64)
-    values, at, paths = [], [], []
-    weights = {}                                                 # the weights at each bin's angle, computed once
+        bins, angles = np.zeros(M, np.int64), np.zeros(1)
+    weights = {}                                                 # the weights at each kept start's angle, once
 
     def at_angle(angle):
         if angle not in weights:
             weights[angle] = _weights(Ac, Bc, angle)
         return weights[angle]
 
-    near, width = np.zeros(len(Ac) + 1, np.int64), M
-    for first, last in runs:
-        angle = (bins[first] + 0.5) * (np.pi / SCREEN_ANGLES) if rotations else 0.0
-        found, crossings = screen_starts(at_angle(angle)[1], r, int(first), int(last), M, near, width)
-        near, width = crossings[-1] + 1, int(SCREEN_BAND * M)
-        values.append(found)
-        paths.extend(crossings)
-        at.append(np.full(len(found), angle))
-    values, at = np.concatenate(values), np.concatenate(at)
+    # the runs of starts of one bin, each at its bin's angle, in one compiled pass
+    values, paths = screen_runs(Ac, Bc, r, bins, np.array([complex(np.cos(a), np.sin(a)) for a in angles]),
+                                int(SCREEN_BAND * M))
+    at = angles[bins]
     where = np.arange(M) / r
     kept = _distinct(where, len(Bc), values, SCREEN_KEEP)
     # the kept starts polished (step 4, short) at their angle, then ranked again
