@@ -480,6 +480,34 @@ def bench_shape_space(sizes=(32, 64, 128), pairs=10, growth=(32, 64, 128, 256, 5
           + f"; fitted exponent {exponent:.2f}")
 
 
+def bench_shape_space_matrix(cells=None, processes=2):
+    """The distance matrix of the shipped cells (all 650, or the first ``cells``) modulo rotations, scaling and
+    reparametrization at the chapter's n = 48, on worker processes, beside the shipped kNN benchmark's sample of it."""
+    import json
+    from concurrent.futures import ProcessPoolExecutor
+    from pathlib import Path
+
+    from shape_space_knn import N_VERTICES, VARIANTS
+
+    name = "H1 mod rotations, scaling, reparametrization"
+    outlines, _, _ = cl.datasets.load_cells()
+    polygons = [cl.resample(o, N_VERTICES) for o in outlines[:cells]]
+    pairs = len(polygons) * (len(polygons) - 1) // 2
+    print(f"\n## shape space: the matrix of {len(polygons)} cells at n = {N_VERTICES} ({pairs} pairs), {name[3:]}, "
+          f"{processes} worker processes")
+    t0 = time.perf_counter()
+    with ProcessPoolExecutor(processes) as pool:
+        D = np.asarray(cl.distance_matrix(polygons, executor=pool, progress=False, **VARIANTS[name]))
+    seconds = time.perf_counter() - t0
+    shipped = json.loads((Path(__file__).parent.parent / "book/data/shape_space_knn.json").read_text())
+    sample = [(i, j, d) for i, j, d in shipped["results"][name]["sample"] if max(i, j) < len(polygons)]
+    against = (f"the {len(sample)} entries that book/data/shape_space_knn.json samples agree to "
+               f"{max(abs(D[i, j] - d) for i, j, d in sample):.1e}" if sample else
+               "book/data/shape_space_knn.json samples none of these entries")
+    print(f"{seconds / 60:.1f} min, {pairs / seconds:.0f} pairs/s ({1e3 * processes * seconds / pairs:.1f} ms per pair "
+          f"and process); symmetric {np.array_equal(D, D.T)}; {against}")
+
+
 def bench_shape_space_mean(groups=5, cells=5):
     print("\n## the mean modulo reparametrization (curvelib.frechet_mean), tol 1e-3: random groups of cells of 28, 32 "
           "and 36 points; the step length of Barzilai-Borwein (default) beside the plain Karcher step (LONGEST_STEP = 1)")
@@ -611,6 +639,7 @@ def main():
     bench_cells(full=not args.quick)
     bench_shape_space((32,) if args.quick else (32, 64, 128), 4 if args.quick else 10,
                       (32, 64) if args.quick else (32, 64, 128, 256, 512, 1024), 1 if args.quick else 3)
+    bench_shape_space_matrix(60 if args.quick else None)
     bench_shape_space_mean(2 if args.quick else 5)
     bench_widget()
 
