@@ -484,21 +484,19 @@ def bench_shape_space_matrix(cells=None, processes=2):
     """The distance matrix of the shipped cells (all 650, or the first ``cells``) modulo rotations, scaling and
     reparametrization at the chapter's n = 48, on worker processes, beside the shipped kNN benchmark's sample of it."""
     import json
-    from concurrent.futures import ProcessPoolExecutor
     from pathlib import Path
 
+    from cells_knn import timed_matrices
     from shape_space_knn import N_VERTICES, VARIANTS
 
     name = "H1 mod rotations, scaling, reparametrization"
     outlines, _, _ = cl.datasets.load_cells()
     polygons = [cl.resample(o, N_VERTICES) for o in outlines[:cells]]
     pairs = len(polygons) * (len(polygons) - 1) // 2
-    print(f"\n## shape space: the matrix of {len(polygons)} cells at n = {N_VERTICES} ({pairs} pairs), {name[3:]}, "
+    print(f"\n## shape space: the matrix of {len(polygons)} cells at n = {N_VERTICES} ({pairs} pairs), {name}, "
           f"{processes} worker processes")
-    t0 = time.perf_counter()
-    with ProcessPoolExecutor(processes) as pool:
-        D = np.asarray(cl.distance_matrix(polygons, executor=pool, progress=False, **VARIANTS[name]))
-    seconds = time.perf_counter() - t0
+    matrices, seconds = timed_matrices(polygons, {name: VARIANTS[name]}, processes)
+    D, seconds = matrices[name], seconds[name]
     shipped = json.loads((Path(__file__).parent.parent / "book/data/shape_space_knn.json").read_text())
     sample = [(i, j, d) for i, j, d in shipped["results"][name]["sample"] if max(i, j) < len(polygons)]
     against = (f"the {len(sample)} entries that book/data/shape_space_knn.json samples agree to "
