@@ -206,7 +206,7 @@ def test_the_compiled_kernels_are_their_references(rng):
 def test_the_ascent_is_the_plain_ascent(rng, closed):
     """polish_columns skips settled crossings and sums its value inside the sweep: the same crossings, bitwise, and the
     same number of sweeps as the plain ascent, from grid paths (crossings on corners) and from random ones, over-relaxed
-    and not."""
+    and not, with the geometric jumps and without."""
     for k1, k2 in ((7, 9), (12, 12), (20, 13)):
         A = ref.lifts_of(closed_polygon(rng, k1) if closed else open_polygon(rng, k1 + 1), closed)
         B = ref.lifts_of(closed_polygon(rng, k2) if closed else open_polygon(rng, k2 + 1), closed)
@@ -215,11 +215,38 @@ def test_the_ascent_is_the_plain_ascent(rng, closed):
         grid = mt._grid_search(C, start, 2)
         drawn = np.concatenate([[grid[0]], np.sort(rng.uniform(grid[0], grid[0] + k2, k1 - 1)), [grid[0] + k2]])
         for y0 in (grid, drawn):
-            for sweeps, tol, omega in ((20000, 1e-10, 1.7), (15, 1e-13, 1.8), (20000, 1e-12, 1.0)):
+            for sweeps, tol, omega, extrapolate in ((20000, 1e-10, 1.7, 0), (15, 1e-13, 1.8, 0),
+                                                    (20000, 1e-12, 1.0, 0), (20000, 1e-12, 1.0, 2),
+                                                    (20000, 1e-13, 1.7, 4)):
                 fast, plain = y0.copy(), y0.copy()
-                done = cm.polish_columns(C, fast, closed, sweeps, tol, omega)
-                assert done == ref.plain_polish(C, plain, closed, sweeps, tol, omega)
+                done = cm.polish_columns(C, fast, closed, sweeps, tol, omega, extrapolate)
+                assert done == ref.plain_polish(C, plain, closed, sweeps, tol, omega, extrapolate)
                 np.testing.assert_array_equal(fast, plain)
+
+
+def test_the_geometric_jumps_speed_up_the_slow_ascent():
+    """Two samplings of one ellipse: the plain ascent's crossings creep towards the best path (a chain of crossings
+    moving together); after 60 sweeps with a jump every 4 the value is within a hundredth of the plain ascent's gap
+    to the limit (400,000 plain sweeps), never above the limit; a jump that lands short (a wrong factor) or never
+    happens fails this."""
+    def ellipse_lift(n, warp):
+        t = 2 * np.pi * np.arange(n) / n
+        t = t + warp * np.sin(t)
+        z = 2 * np.cos(t) + 1j * np.sin(t)
+        e = np.roll(z, -1) - z
+        return mt.unit_lift(e, np.abs(e).sum())
+
+    for n, warp in ((32, 0.3), (64, 0.5)):
+        W, C = mt._weights(ellipse_lift(n, 0.0), ellipse_lift(n, warp), 0.0)
+        start = mt._grid_search(C, 0, mt.grid_points(n, n))
+        limit = start.copy()
+        cm.polish_columns(C, limit, True, 400000, 0.0, 1.0, 0)
+        gaps = []
+        for extrapolate in (0, 4):
+            y = start.copy()
+            cm.polish_columns(C, y, True, 60, 0.0, 1.0, extrapolate)
+            gaps.append(cm.column_value(C, limit) - cm.column_value(C, y))
+        assert gaps[0] > 1e-7 and -1e-13 < gaps[1] < 1e-2 * gaps[0]
 
 
 def test_the_registered_pair_is_the_matched_curves(rng):

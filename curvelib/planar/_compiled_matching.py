@@ -522,15 +522,17 @@ def _best_crossing_above(C, i, y_before, y_after, prev, low, qb):
 
 
 @_jit
-def polish_columns(C, y, closed, sweeps, tol, omega):
+def polish_columns(C, y, closed, sweeps, tol, omega, extrapolate):
     r"""Coordinate ascent on the crossings ``y`` (``(k1 + 1,)``) of :func:`column_value`: each in turn moved to its best
     place between its neighbours (:func:`_best_crossing`, exact), over-relaxed by ``omega`` (the move times
     ``omega``, kept between the neighbours) until a sweep lowers the value, plainly from then on; a closed path's
     first crossing moves too (the last one ``k2`` above it).  Unlike an ascent through fixed cells, a crossing may
     move past a corner, so the cells of the path change.  Stops when a sweep raises the value by at most ``tol``
-    times it; returns the sweeps done.  The same numbers as the plain ascent
-    (:func:`curvelib.verification.matching_reference.plain_polish`), with less work: a crossing that stayed put is not
-    stepped again until a neighbour moves, and the value is summed during the sweep."""
+    times it; returns the sweeps done.  Every ``extrapolate`` plain sweeps (0: never) the crossings jump to the
+    geometric limit of the last two steps if that raises the value (:func:`_extrapolated`): a chain of crossings that
+    creeps together (``O(k1^2)`` plain sweeps) gets there at once.  The same numbers as the plain ascent with those
+    jumps (:func:`curvelib.verification.matching_reference.plain_polish`), with less work: a crossing that stayed put
+    is not stepped again until a neighbour moves, and the value is summed during the sweep."""
     k1 = y.shape[0] - 1
     k2 = C.shape[1] - 1
     value = column_value(C, y)
@@ -539,7 +541,11 @@ def polish_columns(C, y, closed, sweeps, tol, omega):
     moved = np.full(k1 + 1, -1, np.int64)                        # the step at which each crossing last moved
     settled = np.full(k1 + 1, -2, np.int64)                      # the step at which it last stayed where it was
     step = 0
+    before, before_last, trial = y.copy(), y.copy(), np.empty_like(y)
+    plain = 0                                                    # plain sweeps since the last extrapolation
     for sweep in range(sweeps):
+        before_last[:] = before
+        before[:] = y
         # the sweep's value as column_value sums it, column i - 1 once crossing i has moved (its Q at the lower
         # crossing is the step's own)
         new_value = 0.0
@@ -572,7 +578,54 @@ def polish_columns(C, y, closed, sweeps, tol, omega):
         elif new_value - value <= tol * new_value:
             return sweep + 1
         value = new_value
+        if omega == 1.0:
+            plain += 1
+            if extrapolate and plain >= extrapolate:
+                plain = 0
+                jumped = _extrapolated(C, y, before, before_last, closed, value, trial)
+                if jumped > value:
+                    y[:] = trial
+                    value = jumped
+                    step += 1
+                    moved[:] = step                              # every crossing's neighbours moved
     return sweeps
+
+
+@_jit
+def _extrapolated(C, y, before, before_last, closed, value, trial):
+    r"""The plain ascent's last two steps ``d = y - before`` and ``d' = before - before_last``, if nearly parallel
+    (cosine above 0.99) and shrinking by ``rho = <d, d'> / |d'|^2 < 1``, followed to their geometric limit
+    ``y + rho / (1 - rho) d`` (or a quarter, a sixteenth ... of that step, the first that keeps the crossings in order
+    and raises the value): ``trial`` holds it, the value is returned (``value`` if none is found).  A chain of
+    crossings that moves together converges in ``O(k1^2)`` plain sweeps; the jump takes it most of the way at once."""
+    k1 = y.shape[0] - 1
+    k2 = C.shape[1] - 1
+    cross, last, previous = 0.0, 0.0, 0.0
+    for i in range(k1 + 1):
+        d, d_before = y[i] - before[i], before[i] - before_last[i]
+        cross += d * d_before
+        last += d * d
+        previous += d_before * d_before
+    if not (last > 0.0 and previous > 0.0 and cross > 0.99 * math.sqrt(last * previous) and cross < previous):
+        return value
+    rho = cross / previous
+    factor = rho / (1.0 - rho)
+    for attempt in range(4):
+        for i in range(k1 + 1):
+            trial[i] = y[i] + factor * (y[i] - before[i])
+        if closed:
+            trial[k1] = trial[0] + k2
+        ordered = True
+        for i in range(k1):
+            if trial[i + 1] < trial[i]:
+                ordered = False
+                break
+        if ordered:
+            jumped = column_value(C, trial)
+            if jumped > value:
+                return jumped
+        factor *= 0.25
+    return value
 
 
 @_jit

@@ -43,7 +43,8 @@ starts need not cross, and the best choice on one line moves up with the point o
    :data:`SEEDS` of them followed;
 3. dynamic programming over the ``y_i`` on a grid of :func:`grid_points` points per edge of the second polygon;
 4. coordinate ascent on the ``y_i``, each moved to its exact best place between its neighbours (past corners too,
-   so the cells of the path change; closed curves: the start moves as well), alternating with the best angle of the
+   so the cells of the path change; closed curves: the start moves as well; every :data:`EXTRAPOLATE` plain sweeps a
+   jump to the geometric limit of the last two steps, kept if it raises :math:`F`), alternating with the best angle of the
    path (exact, :func:`curvelib.planar._compiled_matching.best_angle`) until neither improves; steps 3 and 4 again
    at the angle found (:data:`GRID_ROUNDS` in all);
 5. all of it from the other side as well (the second polygon matched to the first, the path read backwards): the
@@ -83,7 +84,7 @@ from ._compiled_matching import path_value as compiled_path_value
 
 __all__ = ["Matching", "unit_lift", "grid_points", "match", "candidates", "path_value", "registered_pair",
            "common_refinement", "SEEDS", "ROUNDS", "GRID_ROUNDS", "COARSE_EDGES", "SCREEN_POINTS", "SCREEN_ANGLES",
-           "SCREEN_BAND", "SCREEN_KEEP", "SCREEN_SWEEPS", "SWEEPS", "POLISH_TOL"]
+           "SCREEN_BAND", "SCREEN_KEEP", "SCREEN_SWEEPS", "SWEEPS", "EXTRAPOLATE", "POLISH_TOL"]
 
 #: Starts (closed curves) followed through the whole search, from each side.
 SEEDS = 2
@@ -105,13 +106,15 @@ SCREEN_KEEP = 6
 SCREEN_SWEEPS = 15
 #: Sweeps of the coordinate ascent, at most.
 SWEEPS = 20000
+#: Plain sweeps of the ascent between extrapolations of its steps (0: none).
+EXTRAPOLATE = 4
 #: The ascent stops when a sweep raises the value by at most this share of it.
 POLISH_TOL = 1e-10
 
 
 def grid_points(k1: int, k2: int) -> int:
     """Points per edge of the second polygon in the dynamic programme for polygons of ``k1`` and ``k2`` edges:
-    ``128 // max(k1, k2)``, between 2 and 8 (a fine grid where the polygons are coarse; the ascent of step 3 moves
+    ``128 // max(k1, k2)``, between 2 and 8 (a fine grid where the polygons are coarse; the ascent of step 4 moves
     the crossings off the grid anyway)."""
     return min(max(128 // max(k1, k2), 2), 8)
 
@@ -157,7 +160,7 @@ def _weights(A, B, angle):
 
 
 def _grid_search(C, start, r):
-    """Step 2 of the module docstring: the crossings ``y`` (``(k1 + 1,)``) of the best path through the grid of ``r``
+    """Step 3 of the module docstring: the crossings ``y`` (``(k1 + 1,)``) of the best path through the grid of ``r``
     points per edge from ``y = start / r`` (0 for open curves) to ``start / r + k2``
     (:func:`curvelib.planar._compiled_matching.band_columns`, the band the whole rectangle)."""
     k1, k2 = C.shape[0], C.shape[1] - 1
@@ -178,10 +181,11 @@ def _matching(A, B, W, y, rotations) -> Matching:
 
 
 def _polish(C, y, closed):
-    """The coordinate ascent of step 3 (:func:`curvelib.planar._compiled_matching.polish_columns`) on a copy of ``y``,
-    over-relaxed (the chain of crossings converges in about ``k1`` sweeps instead of ``k1^2``) until that overshoots."""
+    """The coordinate ascent of step 4 (:func:`curvelib.planar._compiled_matching.polish_columns`) on a copy of ``y``,
+    over-relaxed (the chain of crossings converges in about ``k1`` sweeps instead of ``k1^2``) until that overshoots,
+    then plain, with a geometric jump every :data:`EXTRAPOLATE` sweeps."""
     y = y.copy()
-    polish_columns(C, y, closed, SWEEPS, POLISH_TOL, min(max(2 - 12 / len(C), 1.5), 1.95))
+    polish_columns(C, y, closed, SWEEPS, POLISH_TOL, min(max(2 - 12 / len(C), 1.5), 1.95), EXTRAPOLATE)
     return y
 
 
@@ -201,7 +205,7 @@ def _alternate(step, angle, rotations, rounds) -> Matching:
 
 
 def _ascend(A, B, y, angle, closed, rotations) -> Matching:
-    """Step 3 of the module docstring from the crossings ``y`` at ``angle``: the best :class:`Matching` met."""
+    """Step 4 of the module docstring from the crossings ``y`` at ``angle``: the best :class:`Matching` met."""
     crossings = [y]
 
     def step(angle):
@@ -213,7 +217,7 @@ def _ascend(A, B, y, angle, closed, rotations) -> Matching:
 
 
 def _follow(A, B, start, angle, closed, rotations) -> Matching:
-    """Steps 2 and 3 of the module docstring from ``y = start / r``, alternating with the angle: the best matching."""
+    """Steps 3 and 4 of the module docstring from ``y = start / r``, alternating with the angle: the best matching."""
     r = grid_points(len(A), len(B))
 
     def step(angle):
@@ -268,7 +272,7 @@ def _starts(A, B, rotations):
     for k in kept:
         W, C = at_angle(at[k])
         y = paths[k] / r
-        polish_columns(C, y, True, SCREEN_SWEEPS, 1e-13, 1.8)
+        polish_columns(C, y, True, SCREEN_SWEEPS, 1e-13, 1.8, 0)
         polished.append(_matching(Ac, Bc, W, y, rotations))
     # each start as a point of the fine polygon: its share of the coarse edge, on the fine vertices
     where = np.array([np.interp(m.y[0] % len(Bc), np.arange(len(ends)), ends) for m in polished])

@@ -24,7 +24,7 @@ import numba
 import numpy as np
 
 __all__ = ["path_pieces_of", "path_inner_product", "brute_force_match", "continuous_open_match", "lifts_of",
-           "grid_columns_match", "plain_polish"]
+           "grid_columns_match", "plain_polish", "geometric_jump"]
 
 _jit = numba.njit(cache=True)
 
@@ -206,16 +206,20 @@ def grid_columns_match(W, r, start, turn=None):
     return float(E[turn]), (start + crossings) / r
 
 
-def plain_polish(C, y, closed, sweeps, tol, omega):
+def plain_polish(C, y, closed, sweeps, tol, omega, extrapolate=0):
     """The crossings ``y`` (``(k1 + 1,)``, changed in place) after the coordinate ascent of
     :func:`curvelib.planar._compiled_matching.polish_columns` without its economies; returns the sweeps done.  Each
     step is the kernel's exact :func:`~curvelib.planar._compiled_matching._best_crossing` (which the tests check
-    against a fine search), the value :func:`~curvelib.planar._compiled_matching.column_value` after every sweep."""
+    against a fine search), the value :func:`~curvelib.planar._compiled_matching.column_value` after every sweep; every
+    ``extrapolate`` plain sweeps the jump of :func:`geometric_jump`, taken if it raises the value."""
     from curvelib.planar import _compiled_matching as cm
 
     k1, k2 = len(y) - 1, C.shape[1] - 1
     value = cm.column_value(C, y)
+    steps = [y.copy(), y.copy()]                                 # the crossings before the last two sweeps
+    plain = 0
     for sweep in range(sweeps):
+        steps = [steps[1], y.copy()]
         for i in range(0 if closed else 1, k1):
             old = y[i]
             if i == 0:
@@ -232,4 +236,40 @@ def plain_polish(C, y, closed, sweeps, tol, omega):
         elif new_value - value <= tol * new_value:
             return sweep + 1
         value = new_value
+        if omega == 1.0:
+            plain += 1
+            if extrapolate and plain >= extrapolate:
+                plain = 0
+                jump = geometric_jump(C, y, steps[1], steps[0], closed, value)
+                if jump is not None:
+                    y[:], value = jump
     return sweeps
+
+
+def geometric_jump(C, y, before, before_last, closed, value):
+    """The extrapolation of :func:`curvelib.planar._compiled_matching.polish_columns`, written out: the last two steps
+    ``d = y - before``, ``d' = before - before_last``; if their cosine exceeds 0.99 and ``rho = <d, d'> / |d'|^2 < 1``,
+    the first of ``y + f d`` for ``f = rho / (1 - rho)``, ``f / 4``, ``f / 16``, ``f / 64`` whose crossings are in order
+    (a closed path's last one ``k2`` above its first) and whose value exceeds ``value``: ``(crossings, value)``, or
+    None.  Sums in index order, as the kernel's (so the tests can compare bitwise)."""
+    from curvelib.planar import _compiled_matching as cm
+
+    k1, k2 = len(y) - 1, C.shape[1] - 1
+    cross = last = previous = 0.0
+    for i in range(k1 + 1):
+        d, d_before = y[i] - before[i], before[i] - before_last[i]
+        cross, last, previous = cross + d * d_before, last + d * d, previous + d_before * d_before
+    if not (last > 0 and previous > 0 and cross > 0.99 * math.sqrt(last * previous) and cross < previous):
+        return None
+    rho = cross / previous
+    factor = rho / (1 - rho)
+    for _ in range(4):
+        trial = y + factor * (y - before)
+        if closed:
+            trial[k1] = trial[0] + k2
+        if np.all(trial[1:] >= trial[:-1]):
+            jumped = cm.column_value(C, trial)
+            if jumped > value:
+                return trial, jumped
+        factor *= 0.25
+    return None
