@@ -270,6 +270,10 @@ def column_value(C, y):
     return total
 
 
+#: Steps that shrink by less (their ratio at least this) are taken for a creep, not a geometric convergence
+#: (:func:`_extrapolated`).
+CREEP = 0.95
+
 #: Points of a column that :func:`_band_step` scans directly instead of dividing further.
 NARROW = 4
 
@@ -528,11 +532,13 @@ def polish_columns(C, y, closed, sweeps, tol, omega, extrapolate):
     ``omega``, kept between the neighbours) until a sweep lowers the value, plainly from then on; a closed path's
     first crossing moves too (the last one ``k2`` above it).  Unlike an ascent through fixed cells, a crossing may
     move past a corner, so the cells of the path change.  Stops when a sweep raises the value by at most ``tol``
-    times it; returns the sweeps done.  Every ``extrapolate`` plain sweeps (0: never) the crossings jump to the
-    geometric limit of the last two steps if that raises the value (:func:`_extrapolated`): a chain of crossings that
-    creeps together (``O(k1^2)`` plain sweeps) gets there at once.  The same numbers as the plain ascent with those
-    jumps (:func:`curvelib.verification.matching_reference.plain_polish`), with less work: a crossing that stayed put
-    is not stepped again until a neighbour moves, and the value is summed during the sweep."""
+    times it; returns the sweeps done.  Crossings at one place (a column of no height between them) are moved
+    together (:func:`_block_move`): one at a time each is held by the other.  Every ``extrapolate`` plain sweeps
+    (0: never) the crossings jump along the last two steps if that raises the value (:func:`_extrapolated`): a chain
+    that converges slowly (``O(k1^2)`` plain sweeps) or creeps gets most of the way at once.  The same numbers as
+    the plain ascent with those moves and jumps (:func:`curvelib.verification.matching_reference.plain_polish`), with
+    less work: a crossing that stayed put is not stepped again until a neighbour moves, and the value is summed during
+    the sweep."""
     k1 = y.shape[0] - 1
     k2 = C.shape[1] - 1
     value = column_value(C, y)
@@ -541,7 +547,7 @@ def polish_columns(C, y, closed, sweeps, tol, omega, extrapolate):
     moved = np.full(k1 + 1, -1, np.int64)                        # the step at which each crossing last moved
     settled = np.full(k1 + 1, -2, np.int64)                      # the step at which it last stayed where it was
     step = 0
-    before, before_last, trial = y.copy(), y.copy(), np.empty_like(y)
+    before, before_last, trial = y.copy(), y.copy(), np.empty_like(y)   # the crossings before the last two sweeps
     plain = 0                                                    # plain sweeps since the last extrapolation
     for sweep in range(sweeps):
         before_last[:] = before
@@ -564,6 +570,14 @@ def polish_columns(C, y, closed, sweeps, tol, omega, extrapolate):
                         moved[0] = moved[k1] = step
             else:
                 below = _q(C, i - 1, y[i - 1])
+                if i + 1 < k1 and y[i] == y[i + 1]:
+                    # crossings held together (a column of no height between them) move together: one at a
+                    # time, each is blocked by the other and the pair creeps (thousands of sweeps)
+                    last = _block_move(C, y, i, below)
+                    if last >= 0:
+                        moved[i:last + 1] = step
+                        new_value += math.sqrt(max(_q(C, i - 1, y[i]) - below, 0.0))
+                        continue
                 if not (settled[i] > moved[i - 1] and settled[i] > moved[i + 1]):
                     new = _best_crossing_above(C, i, y[i - 1], y[i + 1], i - 1, y[i - 1], below)
                     if new == old:
@@ -592,12 +606,46 @@ def polish_columns(C, y, closed, sweeps, tol, omega, extrapolate):
 
 
 @_jit
+def _block_move(C, y, i, below):
+    r"""The crossings ``i < ... <= j`` that sit at one place (``y[i] == y[i + 1] == ...``, columns ``i ... j - 1`` of no
+    height, ``0 < i``, ``j < k1``) moved together to their best place between ``y[i - 1]`` and ``y[j + 1]``
+    (:func:`_best_crossing`, columns ``i - 1`` and ``j``), if that raises the value: returns ``j``, or -1 (``y``
+    unchanged).  ``below``: :math:`Q_{i-1}(y_{i-1})`."""
+    k1 = y.shape[0] - 1
+    j = i + 1
+    while j + 1 < k1 and y[j + 1] == y[i]:
+        j += 1
+    old = y[i]
+    new = _best_crossing_above(C, j, y[i - 1], y[j + 1], i - 1, y[i - 1], below)
+    if new == old:
+        return -1
+    top = _q(C, j, y[j + 1])
+    gained = math.sqrt(max(_q(C, i - 1, new) - below, 0.0)) + math.sqrt(max(top - _q(C, j, new), 0.0))
+    kept = math.sqrt(max(_q(C, i - 1, old) - below, 0.0)) + math.sqrt(max(top - _q(C, j, old), 0.0))
+    if not gained > kept:
+        return -1
+    y[i:j + 1] = new
+    return j
+
+
+@_jit
+def _ordered(y):
+    """Whether the crossings ``y`` do not decrease."""
+    for i in range(y.shape[0] - 1):
+        if y[i + 1] < y[i]:
+            return False
+    return True
+
+
+@_jit
 def _extrapolated(C, y, before, before_last, closed, value, trial):
     r"""The plain ascent's last two steps ``d = y - before`` and ``d' = before - before_last``, if nearly parallel
-    (cosine above 0.99) and shrinking by ``rho = <d, d'> / |d'|^2 < 1``, followed to their geometric limit
+    (cosine above 0.99), followed: shrinking by ``rho = <d, d'> / |d'|^2 < CREEP``, to their geometric limit
     ``y + rho / (1 - rho) d`` (or a quarter, a sixteenth ... of that step, the first that keeps the crossings in order
-    and raises the value): ``trial`` holds it, the value is returned (``value`` if none is found).  A chain of
-    crossings that moves together converges in ``O(k1^2)`` plain sweeps; the jump takes it most of the way at once."""
+    and raises the value); not shrinking (crossings that creep, each held back by its neighbour), by ``2 d``,
+    ``4 d``, ``8 d`` ... while the value rises and the order holds.  ``trial`` holds the best point, the value is
+    returned (``value`` if none is found).  A chain of crossings that moves together converges in ``O(k1^2)`` plain
+    sweeps, a creeping one in as many as its distance takes; the jump takes either most of the way at once."""
     k1 = y.shape[0] - 1
     k2 = C.shape[1] - 1
     cross, last, previous = 0.0, 0.0, 0.0
@@ -606,26 +654,39 @@ def _extrapolated(C, y, before, before_last, closed, value, trial):
         cross += d * d_before
         last += d * d
         previous += d_before * d_before
-    if not (last > 0.0 and previous > 0.0 and cross > 0.99 * math.sqrt(last * previous) and cross < previous):
+    if not (last > 0.0 and previous > 0.0 and cross > 0.99 * math.sqrt(last * previous)):
         return value
     rho = cross / previous
-    factor = rho / (1.0 - rho)
-    for attempt in range(4):
+    if rho < CREEP:
+        factor = rho / (1.0 - rho)
+        for attempt in range(4):
+            for i in range(k1 + 1):
+                trial[i] = y[i] + factor * (y[i] - before[i])
+            if closed:
+                trial[k1] = trial[0] + k2
+            if _ordered(trial):
+                jumped = column_value(C, trial)
+                if jumped > value:
+                    return jumped
+            factor *= 0.25
+        return value
+    best = value
+    farther = np.empty_like(y)
+    factor = 2.0
+    for attempt in range(60):
         for i in range(k1 + 1):
-            trial[i] = y[i] + factor * (y[i] - before[i])
+            farther[i] = y[i] + factor * (y[i] - before[i])
         if closed:
-            trial[k1] = trial[0] + k2
-        ordered = True
-        for i in range(k1):
-            if trial[i + 1] < trial[i]:
-                ordered = False
-                break
-        if ordered:
-            jumped = column_value(C, trial)
-            if jumped > value:
-                return jumped
-        factor *= 0.25
-    return value
+            farther[k1] = farther[0] + k2
+        if not _ordered(farther):
+            break
+        reached = column_value(C, farther)
+        if not reached > best:
+            break
+        best = reached
+        trial[:] = farther
+        factor *= 2.0
+    return best
 
 
 @_jit

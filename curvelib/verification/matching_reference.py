@@ -24,7 +24,7 @@ import numba
 import numpy as np
 
 __all__ = ["path_pieces_of", "path_inner_product", "brute_force_match", "continuous_open_match", "lifts_of",
-           "grid_columns_match", "plain_polish", "geometric_jump"]
+           "grid_columns_match", "plain_polish", "block_move", "geometric_jump"]
 
 _jit = numba.njit(cache=True)
 
@@ -228,6 +228,8 @@ def plain_polish(C, y, closed, sweeps, tol, omega, extrapolate=0):
                 new = min(max(old + omega * (new - old), low), y[1])
                 y[0], y[k1] = new, new + k2
             else:
+                if i + 1 < k1 and y[i] == y[i + 1] and block_move(C, y, i):
+                    continue
                 new = cm._best_crossing(C, i, y[i - 1], y[i + 1], i - 1, y[i - 1])
                 y[i] = min(max(old + omega * (new - old), y[i - 1]), y[i + 1])
         new_value = cm.column_value(C, y)
@@ -246,12 +248,37 @@ def plain_polish(C, y, closed, sweeps, tol, omega, extrapolate=0):
     return sweeps
 
 
+def block_move(C, y, i):
+    """The block move of :func:`curvelib.planar._compiled_matching.polish_columns`, written out: the crossings from
+    ``i`` on that equal ``y[i]`` (at most up to ``k1 - 1``) moved together to the kernel's best crossing between
+    ``y[i - 1]`` and the next crossing above them, for columns ``i - 1`` and the block's last, if the two columns'
+    values (the ones between have no height) rise; returns whether they moved."""
+    from curvelib.planar import _compiled_matching as cm
+
+    k1 = len(y) - 1
+    j = i + 1
+    while j + 1 < k1 and y[j + 1] == y[i]:
+        j += 1
+    old = y[i]
+    new = cm._best_crossing(C, j, y[i - 1], y[j + 1], i - 1, y[i - 1])
+
+    def columns(t):
+        return (math.sqrt(max(cm._q(C, i - 1, t) - cm._q(C, i - 1, y[i - 1]), 0.0))
+                + math.sqrt(max(cm._q(C, j, y[j + 1]) - cm._q(C, j, t), 0.0)))
+
+    if new == old or not columns(new) > columns(old):
+        return False
+    y[i:j + 1] = new
+    return True
+
+
 def geometric_jump(C, y, before, before_last, closed, value):
     """The extrapolation of :func:`curvelib.planar._compiled_matching.polish_columns`, written out: the last two steps
-    ``d = y - before``, ``d' = before - before_last``; if their cosine exceeds 0.99 and ``rho = <d, d'> / |d'|^2 < 1``,
-    the first of ``y + f d`` for ``f = rho / (1 - rho)``, ``f / 4``, ``f / 16``, ``f / 64`` whose crossings are in order
-    (a closed path's last one ``k2`` above its first) and whose value exceeds ``value``: ``(crossings, value)``, or
-    None.  Sums in index order, as the kernel's (so the tests can compare bitwise)."""
+    ``d = y - before``, ``d' = before - before_last``; if their cosine exceeds 0.99, with ``rho = <d, d'> / |d'|^2``:
+    below ``CREEP``, the first of ``y + f d`` for ``f = rho / (1 - rho)``, ``f / 4``, ``f / 16``, ``f / 64`` whose
+    crossings are in order (a closed path's last one ``k2`` above its first) and whose value exceeds ``value``; else
+    the last of ``y + 2 d``, ``y + 4 d``, ... before the order breaks or the value stops rising.  ``(crossings,
+    value)``, or None.  Sums in index order, as the kernel's (so the tests can compare bitwise)."""
     from curvelib.planar import _compiled_matching as cm
 
     k1, k2 = len(y) - 1, C.shape[1] - 1
@@ -259,8 +286,31 @@ def geometric_jump(C, y, before, before_last, closed, value):
     for i in range(k1 + 1):
         d, d_before = y[i] - before[i], before[i] - before_last[i]
         cross, last, previous = cross + d * d_before, last + d * d, previous + d_before * d_before
-    if not (last > 0 and previous > 0 and cross > 0.99 * math.sqrt(last * previous) and cross < previous):
+    if not (last > 0 and previous > 0 and cross > 0.99 * math.sqrt(last * previous)):
         return None
+
+    def along(factor):
+        trial = y + factor * (y - before)
+        if closed:
+            trial[k1] = trial[0] + k2
+        return trial if np.all(trial[1:] >= trial[:-1]) else None
+
+    rho = cross / previous
+    if rho < cm.CREEP:
+        factor = rho / (1 - rho)
+        for _ in range(4):
+            trial = along(factor)
+            if trial is not None and cm.column_value(C, trial) > value:
+                return trial, cm.column_value(C, trial)
+            factor *= 0.25
+        return None
+    best = None
+    for doublings in range(1, 61):
+        trial = along(2.0 ** doublings)
+        if trial is None or not cm.column_value(C, trial) > (value if best is None else best[1]):
+            return best
+        best = trial, cm.column_value(C, trial)
+    return best
     rho = cross / previous
     factor = rho / (1 - rho)
     for _ in range(4):
