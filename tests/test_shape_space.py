@@ -249,21 +249,6 @@ def test_the_geometric_jumps_speed_up_the_slow_ascent():
         assert gaps[0] > 1e-7 and -1e-13 < gaps[1] < 1e-2 * gaps[0]
 
 
-def test_crossings_held_together_move_together():
-    """Column 1 of no weight: F = sqrt(Q_0(y_1)) + sqrt(Q_2(2) - Q_2(y_2)) with y_1 <= y_2, best at y_1 = y_2 = 0.4
-    (F = sqrt(10), weights 1 and 2).  From y_1 = y_2 = 1.5 neither crossing alone can move (each is held by the
-    other: the single-crossing ascent stops at F = 2.64); moved together they reach the optimum, kernel and
-    reference alike."""
-    W = np.array([[1.0, 1.0], [0.0, 0.0], [2.0, 2.0]])
-    C = np.empty((3, 3))
-    cm.column_sums(W, C)
-    for polish in (cm.polish_columns, ref.plain_polish):
-        y = np.array([0.0, 1.5, 1.5, 2.0])
-        polish(C, y, False, 100, 1e-14, 1.0, 0)
-        np.testing.assert_allclose(y, [0.0, 0.4, 0.4, 2.0], atol=1e-12)
-        assert abs(cm.column_value(C, y) - np.sqrt(10.0)) < 1e-12
-
-
 def test_a_creeping_chain_is_followed_by_doubling_steps(rng):
     """The creep branch of the jumps (steps that do not shrink): from ``y`` along ``d = y - before`` by 2 d, 4 d, 8 d ...
     while the value rises and the order holds, against those points evaluated one by one; steps that shrink go to

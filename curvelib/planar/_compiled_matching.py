@@ -532,13 +532,11 @@ def polish_columns(C, y, closed, sweeps, tol, omega, extrapolate):
     ``omega``, kept between the neighbours) until a sweep lowers the value, plainly from then on; a closed path's
     first crossing moves too (the last one ``k2`` above it).  Unlike an ascent through fixed cells, a crossing may
     move past a corner, so the cells of the path change.  Stops when a sweep raises the value by at most ``tol``
-    times it; returns the sweeps done.  Crossings at one place (a column of no height between them) are moved
-    together (:func:`_block_move`): one at a time each is held by the other.  Every ``extrapolate`` plain sweeps
-    (0: never) the crossings jump along the last two steps if that raises the value (:func:`_extrapolated`): a chain
-    that converges slowly (``O(k1^2)`` plain sweeps) or creeps gets most of the way at once.  The same numbers as
-    the plain ascent with those moves and jumps (:func:`curvelib.verification.matching_reference.plain_polish`), with
-    less work: a crossing that stayed put is not stepped again until a neighbour moves, and the value is summed during
-    the sweep."""
+    times it; returns the sweeps done.  Every ``extrapolate`` plain sweeps (0: never) the crossings jump along the
+    last two steps if that raises the value (:func:`_extrapolated`): a chain that converges slowly (``O(k1^2)``
+    plain sweeps) or creeps gets most of the way at once.  The same numbers as the plain ascent with those jumps
+    (:func:`curvelib.verification.matching_reference.plain_polish`), with less work: a crossing that stayed put is
+    not stepped again until a neighbour moves, and the value is summed during the sweep."""
     k1 = y.shape[0] - 1
     k2 = C.shape[1] - 1
     value = column_value(C, y)
@@ -570,14 +568,6 @@ def polish_columns(C, y, closed, sweeps, tol, omega, extrapolate):
                         moved[0] = moved[k1] = step
             else:
                 below = _q(C, i - 1, y[i - 1])
-                if i + 1 < k1 and y[i] == y[i + 1]:
-                    # crossings held together (a column of no height between them) move together: one at a
-                    # time, each is blocked by the other and the pair creeps (thousands of sweeps)
-                    last = _block_move(C, y, i, below)
-                    if last >= 0:
-                        moved[i:last + 1] = step
-                        new_value += math.sqrt(max(_q(C, i - 1, y[i]) - below, 0.0))
-                        continue
                 if not (settled[i] > moved[i - 1] and settled[i] > moved[i + 1]):
                     new = _best_crossing_above(C, i, y[i - 1], y[i + 1], i - 1, y[i - 1], below)
                     if new == old:
@@ -603,29 +593,6 @@ def polish_columns(C, y, closed, sweeps, tol, omega, extrapolate):
                     step += 1
                     moved[:] = step                              # every crossing's neighbours moved
     return sweeps
-
-
-@_jit
-def _block_move(C, y, i, below):
-    r"""The crossings ``i < ... <= j`` that sit at one place (``y[i] == y[i + 1] == ...``, columns ``i ... j - 1`` of no
-    height, ``0 < i``, ``j < k1``) moved together to their best place between ``y[i - 1]`` and ``y[j + 1]``
-    (:func:`_best_crossing`, columns ``i - 1`` and ``j``), if that raises the value: returns ``j``, or -1 (``y``
-    unchanged).  ``below``: :math:`Q_{i-1}(y_{i-1})`."""
-    k1 = y.shape[0] - 1
-    j = i + 1
-    while j + 1 < k1 and y[j + 1] == y[i]:
-        j += 1
-    old = y[i]
-    new = _best_crossing_above(C, j, y[i - 1], y[j + 1], i - 1, y[i - 1], below)
-    if new == old:
-        return -1
-    top = _q(C, j, y[j + 1])
-    gained = math.sqrt(max(_q(C, i - 1, new) - below, 0.0)) + math.sqrt(max(top - _q(C, j, new), 0.0))
-    kept = math.sqrt(max(_q(C, i - 1, old) - below, 0.0)) + math.sqrt(max(top - _q(C, j, old), 0.0))
-    if not gained > kept:
-        return -1
-    y[i:j + 1] = new
-    return j
 
 
 @_jit

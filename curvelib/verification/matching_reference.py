@@ -24,7 +24,7 @@ import numba
 import numpy as np
 
 __all__ = ["path_pieces_of", "path_inner_product", "brute_force_match", "continuous_open_match", "lifts_of",
-           "grid_columns_match", "plain_polish", "block_move", "geometric_jump"]
+           "grid_columns_match", "plain_polish", "geometric_jump"]
 
 _jit = numba.njit(cache=True)
 
@@ -228,8 +228,6 @@ def plain_polish(C, y, closed, sweeps, tol, omega, extrapolate=0):
                 new = min(max(old + omega * (new - old), low), y[1])
                 y[0], y[k1] = new, new + k2
             else:
-                if i + 1 < k1 and y[i] == y[i + 1] and block_move(C, y, i):
-                    continue
                 new = cm._best_crossing(C, i, y[i - 1], y[i + 1], i - 1, y[i - 1])
                 y[i] = min(max(old + omega * (new - old), y[i - 1]), y[i + 1])
         new_value = cm.column_value(C, y)
@@ -246,30 +244,6 @@ def plain_polish(C, y, closed, sweeps, tol, omega, extrapolate=0):
                 if jump is not None:
                     y[:], value = jump
     return sweeps
-
-
-def block_move(C, y, i):
-    """The block move of :func:`curvelib.planar._compiled_matching.polish_columns`, written out: the crossings from
-    ``i`` on that equal ``y[i]`` (at most up to ``k1 - 1``) moved together to the kernel's best crossing between
-    ``y[i - 1]`` and the next crossing above them, for columns ``i - 1`` and the block's last, if the two columns'
-    values (the ones between have no height) rise; returns whether they moved."""
-    from curvelib.planar import _compiled_matching as cm
-
-    k1 = len(y) - 1
-    j = i + 1
-    while j + 1 < k1 and y[j + 1] == y[i]:
-        j += 1
-    old = y[i]
-    new = cm._best_crossing(C, j, y[i - 1], y[j + 1], i - 1, y[i - 1])
-
-    def columns(t):
-        return (math.sqrt(max(cm._q(C, i - 1, t) - cm._q(C, i - 1, y[i - 1]), 0.0))
-                + math.sqrt(max(cm._q(C, j, y[j + 1]) - cm._q(C, j, t), 0.0)))
-
-    if new == old or not columns(new) > columns(old):
-        return False
-    y[i:j + 1] = new
-    return True
 
 
 def geometric_jump(C, y, before, before_last, closed, value):

@@ -232,9 +232,6 @@ MUTANTS = [
     Mutant("bucket-sort-leaves-the-last-of-a-bucket", "the order by buckets of the straight paths' keys never moves "
            "the last key of a bucket into place", "planar/_compiled_matching.py",
            "        for m in range(first[b] + 1, first[b + 1]):", "        for m in range(first[b] + 1, first[b + 1] - 1):"),
-    Mutant("block-move-never-taken", "crossings held together are never moved together (the single-crossing "
-           "ascent stops where each holds the other)", "planar/_compiled_matching.py",
-           "    if not gained > kept:\n        return -1", "    if True:\n        return -1"),
     Mutant("geometric-jump-short", "the jump of a shrinking step goes rho d instead of to the geometric limit "
            "rho / (1 - rho) d", "planar/_compiled_matching.py",
            "        factor = rho / (1.0 - rho)", "        factor = rho"),
