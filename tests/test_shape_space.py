@@ -225,10 +225,10 @@ def test_the_ascent_is_the_plain_ascent(rng, closed):
 
 
 def test_the_geometric_jumps_speed_up_the_slow_ascent():
-    """Two samplings of one ellipse: the plain ascent's crossings creep towards the best path (a chain of crossings
-    moving together); after 60 sweeps with a jump every 4 the value is within a hundredth of the plain ascent's gap
-    to the limit (400,000 plain sweeps), never above the limit; a jump that lands short (a wrong factor) or never
-    happens fails this."""
+    """Two samplings of one ellipse: the plain ascent's crossings converge slowly to the best path (a chain of
+    crossings moving together, geometrically); after 60 sweeps with a jump every 4 the value is within a hundredth
+    of the plain ascent's gap to the limit (400,000 plain sweeps), never above the limit; a jump that lands short (a
+    wrong factor) or never happens fails this."""
     def ellipse_lift(n, warp):
         t = 2 * np.pi * np.arange(n) / n
         t = t + warp * np.sin(t)

@@ -45,9 +45,9 @@ starts need not cross, and the best choice on one line moves up with the point o
 4. coordinate ascent on the ``y_i``, each moved to its exact best place between its neighbours (past corners too,
    so the cells of the path change; closed curves: the start moves as well; every :data:`EXTRAPOLATE` plain sweeps a
    jump along the last two steps, to their geometric limit or, if they do not shrink, by doubling steps, kept if it
-   raises :math:`F`), alternating with the best angle of the
-   path (exact, :func:`curvelib.planar._compiled_matching.best_angle`) until neither improves; steps 3 and 4 again
-   at the angle found (:data:`GRID_ROUNDS` in all);
+   raises :math:`F`), alternating with the best angle of the path (exact,
+   :func:`curvelib.planar._compiled_matching.best_angle`) until neither improves; steps 3 and 4 again at the angle
+   found (:data:`GRID_ROUNDS` in all);
 5. all of it from the other side as well (the second polygon matched to the first, the path read backwards): the
    two searches put their grids on different polygons and find different paths (how often the second side finds
    the better one: ``make bench``).

@@ -285,15 +285,3 @@ def geometric_jump(C, y, before, before_last, closed, value):
             return best
         best = trial, cm.column_value(C, trial)
     return best
-    rho = cross / previous
-    factor = rho / (1 - rho)
-    for _ in range(4):
-        trial = y + factor * (y - before)
-        if closed:
-            trial[k1] = trial[0] + k2
-        if np.all(trial[1:] >= trial[:-1]):
-            jumped = cm.column_value(C, trial)
-            if jumped > value:
-                return trial, jumped
-        factor *= 0.25
-    return None
