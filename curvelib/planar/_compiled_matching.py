@@ -548,8 +548,9 @@ def polish_columns(C, y, closed, sweeps, tol, omega, extrapolate):
     before, before_last, trial = y.copy(), y.copy(), np.empty_like(y)   # the crossings before the last two sweeps
     plain = 0                                                    # plain sweeps since the last extrapolation
     for sweep in range(sweeps):
-        before_last[:] = before
-        before[:] = y
+        if extrapolate:
+            before_last[:] = before
+            before[:] = y
         # the sweep's value as column_value sums it, column i - 1 once crossing i has moved (its Q at the lower
         # crossing is the step's own)
         new_value = 0.0
@@ -596,10 +597,16 @@ def polish_columns(C, y, closed, sweeps, tol, omega, extrapolate):
 
 
 @_jit
-def _ordered(y):
-    """Whether the crossings ``y`` do not decrease."""
-    for i in range(y.shape[0] - 1):
-        if y[i + 1] < y[i]:
+def _along(y, before, factor, closed, k2, out):
+    """``out = y + factor (y - before)`` (a closed path's last crossing ``k2`` above its first); whether its crossings
+    do not decrease."""
+    k1 = y.shape[0] - 1
+    for i in range(k1 + 1):
+        out[i] = y[i] + factor * (y[i] - before[i])
+    if closed:
+        out[k1] = out[0] + k2
+    for i in range(k1):
+        if out[i + 1] < out[i]:
             return False
     return True
 
@@ -627,11 +634,7 @@ def _extrapolated(C, y, before, before_last, closed, value, trial):
     if rho < CREEP:
         factor = rho / (1.0 - rho)
         for attempt in range(4):
-            for i in range(k1 + 1):
-                trial[i] = y[i] + factor * (y[i] - before[i])
-            if closed:
-                trial[k1] = trial[0] + k2
-            if _ordered(trial):
+            if _along(y, before, factor, closed, k2, trial):
                 jumped = column_value(C, trial)
                 if jumped > value:
                     return jumped
@@ -641,11 +644,7 @@ def _extrapolated(C, y, before, before_last, closed, value, trial):
     farther = np.empty_like(y)
     factor = 2.0
     for attempt in range(60):
-        for i in range(k1 + 1):
-            farther[i] = y[i] + factor * (y[i] - before[i])
-        if closed:
-            farther[k1] = farther[0] + k2
-        if not _ordered(farther):
+        if not _along(y, before, factor, closed, k2, farther):
             break
         reached = column_value(C, farther)
         if not reached > best:

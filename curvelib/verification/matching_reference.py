@@ -281,7 +281,8 @@ def geometric_jump(C, y, before, before_last, closed, value):
     best = None
     for doublings in range(1, 61):
         trial = along(2.0 ** doublings)
-        if trial is None or not cm.column_value(C, trial) > (value if best is None else best[1]):
+        reached = None if trial is None else cm.column_value(C, trial)
+        if reached is None or not reached > (value if best is None else best[1]):
             return best
-        best = trial, cm.column_value(C, trial)
+        best = trial, reached
     return best
