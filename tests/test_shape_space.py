@@ -172,19 +172,35 @@ def test_the_compiled_kernels_are_their_references(rng):
                 for inner in itertools.combinations_with_replacement(np.arange(9) / 2, 2))
     assert ref.grid_columns_match(W4, 2, 0)[0] == pytest.approx(every, rel=1e-14)
     assert mt._grid_search(C4, 0, 2) == pytest.approx(ref.grid_columns_match(W4, 2, 0)[1], abs=0)
-    # the divide and conquer of one programme, and over the starts, against the plain programme from every start
+    # the divide and conquer of one programme, and over the starts (the screening's runs), against the plain
+    # programme from every start
     for r in (2, 3):
-        W, C = mt._weights(A, B, rng.uniform(0, np.pi))
+        angle = rng.uniform(0, np.pi)
+        W, C = mt._weights(A, B, angle)
         M = r * len(B)
-        plain = [ref.grid_columns_match(W, r, s) for s in range(M)]
+        plain = np.array([ref.grid_columns_match(W, r, s)[0] for s in range(M)])
         full = mt._grid_search(C, 5, r)
-        assert cm.column_value(C, full) == pytest.approx(plain[5][0], rel=1e-13)
-        values, paths = cm.screen_starts(C, r, 0, M - 1, M, np.zeros(len(A) + 1, np.int64), M)
-        assert values == pytest.approx([p[0] for p in plain], rel=1e-13)
-        assert [cm.column_value(C, p / r) for p in paths[:M]] == pytest.approx(values, rel=1e-13)
-        # a run of starts: the same values (its first path within a band wide enough)
-        values, _ = cm.screen_starts(C, r, 3, 9, M, paths[3] - 1, 4)
-        assert values == pytest.approx([p[0] for p in plain[3:10]], rel=1e-13)
+        assert cm.column_value(C, full) == pytest.approx(plain[5], rel=1e-13)
+        turn = np.array([complex(np.cos(angle), np.sin(angle))])
+        # one bin: Maes' divide and conquer between the first path and its shift by a turn
+        values, paths = cm.screen_runs(A, B, r, np.zeros(M, np.int64), turn, 0)
+        assert values == pytest.approx(plain, rel=1e-13)
+        assert [cm.column_value(C, p / r) for p in paths] == pytest.approx(values, rel=1e-13)
+        # five runs of two bins at one weight: each first path within the band round the run before's (shifted by
+        # the starts' difference), the rest between the first paths of two runs
+        bins = np.arange(M) * 5 // M % 2
+        values, paths = cm.screen_runs(A, B, r, bins, np.repeat(turn, 2), M)     # the band the whole rectangle
+        assert values == pytest.approx(plain, rel=1e-13)
+        assert [cm.column_value(C, p / r) for p in paths] == pytest.approx(values, rel=1e-13)
+        # a band of one edge (a heuristic: values may fall short): genuine paths, none above the plain programme,
+        # the first run's first path the best, each later one within the band round the run before's, shifted
+        values, paths = cm.screen_runs(A, B, r, bins, np.repeat(turn, 2), r)
+        assert [cm.column_value(C, p / r) for p in paths] == pytest.approx(values, rel=1e-13)
+        assert np.all(values <= plain * (1 + 1e-13))
+        assert values[0] == pytest.approx(plain[0], rel=1e-13)
+        runs = np.flatnonzero(np.diff(bins, prepend=-1))
+        for before, first in zip(runs[:-1], runs[1:]):
+            assert np.abs(paths[first, 1:-1] - paths[before, 1:-1] - (first - before)).max() <= r
     # the best angles of the straight paths from every start (the screening's bins) against path_value, also with
     # as many edges on both sides (the path then runs through corners)
     for first, second in ((A, B), (B, B[::-1].conj())):

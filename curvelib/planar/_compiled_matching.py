@@ -9,7 +9,7 @@ reparametrization, :mod:`curvelib.planar.matching`).  The best path that crosses
 ``y_i`` for each ``i`` crosses column ``i`` with :math:`dx_j \propto W_{ij}^2dy_j` (Cauchy-Schwarz), worth
 :math:`\sqrt{Q_i(y_{i+1}) - Q_i(y_i)}` with :math:`Q_i(y) = \int_0^yW_{i\lfloor t\rfloor}^2dt`; so the matching is a
 chain of ``k1 + 1`` numbers: :func:`band_columns` maximises over them on a grid (dynamic programming;
-:func:`screen_starts` from every start), :func:`polish_columns` moves each to its exact best place between its neighbours, past corners too.
+:func:`screen_runs` from every start), :func:`polish_columns` moves each to its exact best place between its neighbours, past corners too.
 
 Each kernel has a reference computed by other means in :mod:`curvelib.verification.matching_reference`
 (the tests compare them).
@@ -25,7 +25,7 @@ import numpy as np
 from .._compiled import _argsort
 
 __all__ = ["cell_weights", "path_pieces", "best_angle", "path_value", "straight_angles", "column_sums", "column_value",
-           "band_columns", "band_path", "screen_starts", "screen_runs", "polish_columns", "column_path", "crossings_matching"]
+           "band_columns", "band_path", "screen_runs", "polish_columns", "column_path", "crossings_matching"]
 
 _jit = numba.njit(cache=True, error_model="numpy", nogil=True)
 
@@ -382,102 +382,98 @@ def band_path(P, lo, r):
 
 
 @_jit
-def screen_starts(C, r, first, last, turn, near, width):
-    r"""The value of the best grid path (:func:`band_columns`, ``r`` points per edge) from every start ``s / r``,
-    ``first <= s <= last`` (``0 <= last - first < turn``), to ``(s + turn) / r`` (closed curves, ``turn = r k2`` grid
-    points round the second polygon): ``(values, crossings)``, ``(last - first + 1,)`` and ``(last - first + 1, k1 + 1)``,
-    the crossings as grid indices.
+def _divide_starts(C, r, Qg, filled, below, above, M, paths, values, lo, hi, E, P, work, band_stack, stack):
+    r"""The best grid paths from the starts strictly between ``below`` and ``above`` (grid indices, ``above - below <=
+    M``, ``M`` a turn) into ``paths[s]`` and ``values[s]``, given ``paths[below]`` and ``paths[above]``.
 
     Best paths from two starts need not cross: if they do, the pointwise lower and upper of the two are paths from
     the same starts worth as much together (the quadrangle property of :func:`_band_step`, column by column), so the
     lower is best for the lower start and the upper for the upper one.  So the path from a start between two others
     is sought in the band between theirs (Maes' divide and conquer over the starts of a cyclic matching: the bands
-    of one level tile the band of the two outer starts), about ``log2(last - first)`` programmes on that band.  The
-    outer paths: the first within ``width`` grid points of the path ``near`` (``(k1 + 1,)``; ``width >= turn`` for
-    no limit), the last between the first and the first shifted by ``last - first + 2 width`` (at most a turn), the
-    only places where the values may fall short of the plain programme's (a heuristic that the caller chooses).
-    """
+    of one level tile the band of the two outer starts), about ``log2(above - below)`` programmes on that band."""
     k1 = C.shape[0]
-    M = turn
-    count = last - first + 1
-    E = np.empty((k1 + 1, last + M + 1))
-    P = np.empty((k1 + 1, last + M + 1), np.int64)
-    paths = np.empty((count, k1 + 1), np.int64)
-    values = np.empty(count)
-    lo = np.empty(k1 + 1, np.int64)
-    hi = np.empty(k1 + 1, np.int64)
-    for i in range(k1 + 1):
-        lo[i] = min(max(near[i] - width, first), first + M)
-        hi[i] = max(min(near[i] + width, first + M), first)
-    lo[0], hi[0], lo[k1], hi[k1] = first, first, first + M, first + M
-    Qg, filled = _grid_values(C, E.shape[1])
-    work, band_stack = np.empty(E.shape[1]), np.empty((2 * E.shape[1] + 8, 4), np.int64)
-    values[0] = _band_programme(C, r, Qg, filled, lo, hi, E, P, work, band_stack)
-    paths[0] = band_path(P, lo, r)
-    if count == 1:
-        return values, paths
-    for i in range(k1 + 1):                                    # the last: between the first path and its shift
-        lo[i] = max(paths[0, i], last)
-        hi[i] = min(paths[0, i] + min(M, last - first + 2 * width), last + M)
-    lo[0], hi[0], lo[k1], hi[k1] = last, last, last + M, last + M
-    values[count - 1] = _band_programme(C, r, Qg, filled, lo, hi, E, P, work, band_stack)
-    paths[count - 1] = band_path(P, lo, r)
-    stack = np.empty((count + 2, 2), np.int64)
-    stack[0, 0], stack[0, 1] = 0, count - 1
+    stack[0, 0], stack[0, 1] = below, above
     top = 1
     while top:
         top -= 1
-        below, above = stack[top, 0], stack[top, 1]
-        if above - below < 2:
+        low_start, high_start = stack[top, 0], stack[top, 1]
+        if high_start - low_start < 2:
             continue
-        k = (below + above) // 2
-        s = first + k
+        s = (low_start + high_start) // 2
         for i in range(k1 + 1):
-            lo[i] = max(paths[below, i], s)
-            hi[i] = min(paths[above, i], s + M)
+            lo[i] = max(paths[low_start, i], s)
+            hi[i] = max(min(paths[high_start, i], s + M), lo[i])
         lo[0], hi[0], lo[k1], hi[k1] = s, s, s + M, s + M
-        values[k] = _band_programme(C, r, Qg, filled, lo, hi, E, P, work, band_stack)
-        paths[k] = band_path(P, lo, r)
-        stack[top, 0], stack[top, 1] = below, k
-        stack[top + 1, 0], stack[top + 1, 1] = k, above
+        values[s] = _band_programme(C, r, Qg, filled, lo, hi, E, P, work, band_stack)
+        paths[s] = band_path(P, lo, r)
+        stack[top, 0], stack[top, 1] = low_start, s
+        stack[top + 1, 0], stack[top + 1, 1] = s, high_start
         top += 2
-    return values, paths
 
 
 @_jit
 def screen_runs(A, B, r, bins, rotations, band):
-    r"""Every start's best grid path (:func:`screen_starts`, ``r`` points per edge) for unit lifts ``A`` (``(k1,)``) and
-    ``B`` (``(k2,)``), the starts ``0 <= s < r k2`` taken in runs of one bin ``bins[s]`` (``(r k2,)``), each run at
-    the weights of its bin's rotation ``rotations[bins[s]]`` (:func:`cell_weights`, computed once per bin):
-    ``(values, paths)``, ``(r k2,)`` and ``(r k2, k1 + 1)`` (grid indices).  The first run's first path is sought
-    in the whole rectangle, each later run's within ``band`` grid points of the last path of the run before (the
-    caller's heuristic: paths at neighbouring starts and angles lie close)."""
+    r"""Every start's best grid path (:func:`band_columns`, ``r`` points per edge, closed curves) for unit lifts ``A``
+    (``(k1,)``) and ``B`` (``(k2,)``): ``(values, paths)``, ``(r k2,)`` and ``(r k2, k1 + 1)``, the path from start
+    ``s / r`` to ``s / r + k2`` as its crossings (grid indices).  The starts ``0 <= s < r k2`` fall into runs of one bin
+    ``bins[s]`` (``(r k2,)``), each run screened at the weights of its bin's rotation ``rotations[bins[s]]``
+    (:func:`cell_weights`, computed once per bin, as are the grid values of their columns):
+
+    1. each run's first path, by one programme: the first run's in the whole rectangle, each later one's within
+       ``band`` grid points of the run before's first path, shifted by the starts' difference;
+    2. the rest of each run by :func:`_divide_starts` between its first path and the next run's (the last run: the
+       first run's, a turn on).
+
+    With one bin (one weight) every value is that of the plain programme from its start (Maes' divide and conquer
+    between the first path and its shift by a turn).  With several, the band and the bounds from the next run's
+    weights are the caller's heuristic (paths at neighbouring starts and angles lie close): one programme on a band
+    per run, the rest narrow."""
     k1, k2 = A.shape[0], B.shape[0]
     M = r * k2
+    runs = np.empty(M + 1, np.int64)                              # each run's first start, then M
+    count = 0
+    for s in range(M):
+        if s == 0 or bins[s] != bins[s - 1]:
+            runs[count] = s
+            count += 1
+    runs[count] = M
     values = np.empty(M)
-    paths = np.empty((M, k1 + 1), np.int64)
+    paths = np.empty((M + 1, k1 + 1), np.int64)                   # and the first path shifted by a turn
     W = np.empty((k1, k2))
     C = np.empty((rotations.shape[0], k1, k2 + 1))
+    Qg = np.empty((rotations.shape[0], k1, 2 * M + 1))
+    filled = np.empty((rotations.shape[0], k1, 2), np.int64)
     done = np.zeros(rotations.shape[0], np.bool_)
-    near = np.zeros(k1 + 1, np.int64)
-    width = M
-    first = 0
-    while first < M:
-        last = first
-        while last + 1 < M and bins[last + 1] == bins[first]:
-            last += 1
+    E = np.empty((k1 + 1, 2 * M + 1))
+    P = np.empty((k1 + 1, 2 * M + 1), np.int64)
+    work, band_stack = np.empty(2 * M + 1), np.empty((4 * M + 10, 4), np.int64)
+    lo = np.empty(k1 + 1, np.int64)
+    hi = np.empty(k1 + 1, np.int64)
+    for k in range(count):
+        first = runs[k]
         b = bins[first]
         if not done[b]:
             cell_weights(A, B, rotations[b], W)
             column_sums(W, C[b])
+            filled[b, :, 0], filled[b, :, 1] = 1, 0              # no grid value computed yet (_band_step)
             done[b] = True
-        found, crossings = screen_starts(C[b], r, first, last, M, near, width)
-        values[first:last + 1] = found
-        paths[first:last + 1] = crossings
-        near = crossings[last - first] + 1
-        width = band
-        first = last + 1
-    return values, paths
+        for i in range(k1 + 1):
+            if k == 0:
+                lo[i], hi[i] = first, first + M
+            else:
+                centre = paths[runs[k - 1], i] + first - runs[k - 1]
+                lo[i] = min(max(centre - band, first), first + M)
+                hi[i] = max(min(centre + band, first + M), first)
+        lo[0], hi[0], lo[k1], hi[k1] = first, first, first + M, first + M
+        values[first] = _band_programme(C[b], r, Qg[b], filled[b], lo, hi, E, P, work, band_stack)
+        paths[first] = band_path(P, lo, r)
+    paths[M] = paths[0] + M
+    stack = np.empty((M + 2, 2), np.int64)
+    for k in range(count):
+        b = bins[runs[k]]
+        _divide_starts(C[b], r, Qg[b], filled[b], runs[k], runs[k + 1], M, paths, values, lo, hi, E, P, work,
+                       band_stack, stack)
+    return values, paths[:M]
 
 
 @_jit

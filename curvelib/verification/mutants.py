@@ -219,7 +219,14 @@ MUTANTS = [
            "stack[top, 0], stack[top, 1], stack[top, 2], stack[top, 3] = left, mid - 1, where, last"),
     Mutant("screen-band-capped-by-lower-path", "the screening of every start seeks a middle start's path at most an "
            "edge above the lower start's, not up to the upper start's", "planar/_compiled_matching.py",
-           "hi[i] = min(paths[above, i], s + M)", "hi[i] = min(paths[below, i] + r, s + M)"),
+           "hi[i] = max(min(paths[high_start, i], s + M), lo[i])",
+           "hi[i] = max(min(paths[low_start, i] + r, s + M), lo[i])"),
+    Mutant("screen-run-band-unshifted", "the screening seeks a run's first path round the run before's first path "
+           "as it is, not shifted by the starts between them", "planar/_compiled_matching.py",
+           "centre = paths[runs[k - 1], i] + first - runs[k - 1]", "centre = paths[runs[k - 1], i]"),
+    Mutant("screen-last-run-unbounded-by-the-turn", "the screening's last run is divided between its first path "
+           "and the first run's as it is, not shifted by a turn", "planar/_compiled_matching.py",
+           "    paths[M] = paths[0] + M\n", "    paths[M] = paths[0]\n"),
     Mutant("straight-angle-fold-drops-sign", "the screening's straight-path angles fold a cell's argument by pi without "
            "turning its inner product round (the bins of the starts from wrong angles)", "planar/_compiled_matching.py",
            "                    delta -= math.pi\n                    z = -z\n", "                    delta -= math.pi\n"),
