@@ -34,11 +34,11 @@ starts need not cross, and the best choice on one line moves up with the point o
 
 1. closed curves, screening: the best grid path (:data:`SCREEN_POINTS` points per edge of the second polygon) from
    *every* start on that grid, on the polygons through every few vertices (at most :data:`COARSE_EDGES` edges), by
-   Maes' divide and conquer over the starts (:func:`curvelib.planar._compiled_matching.screen_starts`); modulo
+   Maes' divide and conquer over the starts (:func:`curvelib.planar._compiled_matching.screen_runs`); modulo
    rotations the starts are split into runs by the best angle of the straight path from them (it turns once through
    :math:`[0, \pi)` as the start goes round), each run screened at the middle of its bin
-   (:data:`SCREEN_ANGLES` bins) and its first path sought near the last path of the run before
-   (:data:`SCREEN_BAND`);
+   (:data:`SCREEN_ANGLES` bins): its first path by one programme near the first path of the run before
+   (:data:`SCREEN_BAND`), the rest of the run between its first path and the next run's;
 2. the best :data:`SCREEN_KEEP` distinct starts polished by a short step 4 (:data:`SCREEN_SWEEPS` sweeps) and the best
    :data:`SEEDS` of them followed;
 3. dynamic programming over the ``y_i`` on a grid of :func:`grid_points` points per edge of the second polygon;
@@ -90,7 +90,7 @@ __all__ = ["Matching", "unit_lift", "grid_points", "match", "candidates", "path_
 #: Starts (closed curves) followed through the whole search, from each side.
 SEEDS = 2
 #: Rounds of the ascent alternating with the angle (step 4 of the module docstring).
-ROUNDS = 4
+ROUNDS = 3
 #: Rounds of steps 3 and 4, each at the angle the last one found.
 GRID_ROUNDS = 1
 #: Edges of the polygons on which every start is screened (closed curves), at most.
@@ -104,7 +104,7 @@ SCREEN_BAND = 0.125
 #: Starts kept from the screening and polished before the best :data:`SEEDS` are chosen.
 SCREEN_KEEP = 6
 #: Sweeps of the ascent on each kept start.
-SCREEN_SWEEPS = 15
+SCREEN_SWEEPS = 8
 #: Sweeps of the coordinate ascent, at most.
 SWEEPS = 20000
 #: Plain sweeps of the ascent between extrapolations of its steps (0: none).
