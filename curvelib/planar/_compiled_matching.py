@@ -336,11 +336,12 @@ def _band_step(C, r, Qg, filled, i, lo_a, hi_a, lo_b, hi_b, E, P, values, stack)
 
 
 @_jit
-def _grid_values(C, m):
-    """Room for :math:`Q_i(b / r)` at ``m`` grid points per column, none computed yet (:func:`_band_step`)."""
-    filled = np.empty((C.shape[0], 2), np.int64)
-    filled[:, 0], filled[:, 1] = 1, 0
-    return np.empty((C.shape[0], m)), filled
+def _grid_values(count, k1, m):
+    """Room for :math:`Q_i(b / r)` of ``count`` weightings at ``m`` grid points per column: ``(Qg, filled)``,
+    ``(count, k1, m)`` and ``(count, k1, 2)``, none computed yet (:func:`_band_step`)."""
+    filled = np.empty((count, k1, 2), np.int64)
+    filled[:, :, 0], filled[:, :, 1] = 1, 0
+    return np.empty((count, k1, m)), filled
 
 
 @_jit
@@ -362,8 +363,8 @@ def band_columns(C, r, lo, hi, E, P):
     (``(k1 + 1, m)``, ``m > hi[k1]``: the best value to each point of the band, its predecessor on the line before),
     returns the best value (:func:`column_value` of the path).  The values are those of the plain programme over every
     pair of grid points (the tests compare them); each column by :func:`_band_step`."""
-    Qg, filled = _grid_values(C, E.shape[1])
-    return _band_programme(C, r, Qg, filled, lo, hi, E, P, np.empty(E.shape[1]),
+    Qg, filled = _grid_values(1, C.shape[0], E.shape[1])
+    return _band_programme(C, r, Qg[0], filled[0], lo, hi, E, P, np.empty(E.shape[1]),
                            np.empty((2 * E.shape[1] + 8, 4), np.int64))
 
 
@@ -441,8 +442,7 @@ def screen_runs(A, B, r, bins, rotations, band):
     paths = np.empty((M + 1, k1 + 1), np.int64)                   # and the first path shifted by a turn
     W = np.empty((k1, k2))
     C = np.empty((rotations.shape[0], k1, k2 + 1))
-    Qg = np.empty((rotations.shape[0], k1, 2 * M + 1))
-    filled = np.empty((rotations.shape[0], k1, 2), np.int64)
+    Qg, filled = _grid_values(rotations.shape[0], k1, 2 * M + 1)
     done = np.zeros(rotations.shape[0], np.bool_)
     E = np.empty((k1 + 1, 2 * M + 1))
     P = np.empty((k1 + 1, 2 * M + 1), np.int64)
@@ -455,7 +455,6 @@ def screen_runs(A, B, r, bins, rotations, band):
         if not done[b]:
             cell_weights(A, B, rotations[b], W)
             column_sums(W, C[b])
-            filled[b, :, 0], filled[b, :, 1] = 1, 0              # no grid value computed yet (_band_step)
             done[b] = True
         for i in range(k1 + 1):
             if k == 0:
