@@ -130,6 +130,8 @@ def parse_options(n: int, d: int, *, closed=True, scale_invariant=True, modulo_r
         raise ValueError(f"method must be 'auto', 'shooting' or 'exact', got {method!r}")
     if not isinstance(sign_search, str) or sign_search not in ("auto", "exhaustive", "sweep"):
         raise ValueError(f"sign_search must be 'auto', 'exhaustive' or 'sweep', got {sign_search!r}")
+    if modulo_starting_point and not closed:
+        raise ValueError("modulo_starting_point needs closed curves (an open curve has a first vertex)")
     route = choose_route(d, n, closed, modulo_rotations, method, modulo_reparametrization)
     if modulo_reparametrization:
         if n < (4 if closed else 2):
@@ -140,8 +142,6 @@ def parse_options(n: int, d: int, *, closed=True, scale_invariant=True, modulo_r
         modulo_starting_point = closed                          # Diff(S^1) turns the circle
     if modulo_scaling and not scale_invariant:
         raise ValueError("modulo_scaling needs scale_invariant=True: scaling is an isometry of G only")
-    if modulo_starting_point and not closed:
-        raise ValueError("modulo_starting_point needs closed curves (an open curve has a first vertex)")
     if route == "shooting" and (modulo_scaling or modulo_starting_point):
         raise ValueError("modulo_scaling and modulo_starting_point need the exact planar forms (planar polygons, "
                          "method='auto' or 'exact')")

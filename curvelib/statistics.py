@@ -302,7 +302,8 @@ def frechet_mean(shapes, *, closed: bool = True, modulo_scaling: bool = True, mo
             check_one_orientation(polygons.P, hint="; or pass modulo_reversal=True")
         n = len(polygons.P[0]) if init is None else len(np.asarray(init))
         options = parse_options(n, 2, closed=closed, modulo_rotations=True, modulo_scaling=modulo_scaling,
-                                sign_search=sign_search, modulo_reparametrization=True, modulo_reversal=modulo_reversal)
+                                modulo_starting_point=modulo_starting_point, sign_search=sign_search,
+                                modulo_reparametrization=True, modulo_reversal=modulo_reversal)
         geometry = GEOMETRIES["grassmann" if closed else "open modulo rotations"]
         radii = np.sqrt(2 * polygons.L)
         registrations = {"accepted": None}      # each shape's matching to the last mean accepted, and the last found

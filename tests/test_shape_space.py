@@ -321,6 +321,7 @@ def test_the_registered_pair_is_the_matched_curves(rng):
     (dict(fallback=True), "no shooting method"),
     (dict(modulo_reparametrization=1), "modulo_reparametrization must be"),
     (dict(modulo_reparametrization=False), "or compare them in shape space"),
+    (dict(closed=False, modulo_starting_point=True), "needs closed curves"),   # not dropped by the quotient
 ])
 def test_bad_input_is_refused(rng, bad, message):
     kwargs = dict(c1=closed_polygon(rng, 6), c2=closed_polygon(rng, 7), modulo_reparametrization=True)
@@ -393,6 +394,8 @@ def test_the_mean_modulo_reparametrization_descends_along_its_gradient():
     assert pca.explained.sum() <= 1 and pca.shape(0, 1.0).shape == mean.mean.shape
     with pytest.raises(ValueError, match="modulo_starting_point"):
         st.frechet_mean(cells, modulo_reparametrization=True, modulo_starting_point=False)
+    with pytest.raises(ValueError, match="modulo_starting_point needs closed curves"):     # open: not dropped
+        st.frechet_mean(cells, closed=False, modulo_reparametrization=True, modulo_starting_point=True)
 
 
 def test_the_mean_gradient_carries_the_sign_of_each_row_of_the_frame():
