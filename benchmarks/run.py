@@ -418,7 +418,8 @@ def bench_shape_space(sizes=(32, 64, 128), pairs=10, growth=(32, 64, 128, 256, 5
     print("\n## shape space: distances modulo reparametrization (curvelib.planar.shape_space), pairs of cells, every "
           "quotient")
     print("beside the distance modulo the starting vertex (vertex i against vertex i, the same numbers of vertices), "
-          "fdasrsf's elastic (SRV) distance on the first pairs (another metric, the same quotients: its cost), how often "
+          "fdasrsf's elastic (SRV) distance on the first pairs (another metric, the same quotients: its cost, and the "
+          "ratio to curvelib's on those pairs), how often "
           "the search from the second polygon's side finds the better matching, and the search's shortfall: how much "
           "longer than with 6 starts followed instead of the default")
     from srv_baseline import available, srv_distance
@@ -432,15 +433,18 @@ def bench_shape_space(sizes=(32, 64, 128), pairs=10, growth=(32, 64, 128, 256, 5
     if not srv:
         print("(fdasrsf is not installed: pip install -e '.[bench]' for its column)")
     print(f"{'n':>5} {'reparam ms/pair':>16} {'starting point ms':>18} {'ratio':>7} {'fdasrsf ms':>11} "
-          f"{'fdasrsf/ours':>13} {'mean d':>8} {'mean d without':>15} {'second side better':>19} "
+          f"{'ours on those':>14} {'fdasrsf/ours':>13} {'mean d':>8} {'mean d without':>15} {'second side better':>19} "
           f"{'6 starts: longer in':>20} {'by at most':>11}")
     for n in sizes:
         cells = [cl.resample(outlines[i], n) for i in pick]
         couples = [(cells[2 * k], cells[2 * k + 1]) for k in range(pairs)]
         cl.distance(*couples[0], modulo_reparametrization=True, **every)                 # compiled once
-        t0 = time.perf_counter()
-        d = np.array([cl.distance(a, b, modulo_reparametrization=True, **every) for a, b in couples])
-        t_reparam = (time.perf_counter() - t0) / pairs
+        d, each = np.empty(pairs), np.empty(pairs)
+        for k, (a, b) in enumerate(couples):
+            t0 = time.perf_counter()
+            d[k] = cl.distance(a, b, modulo_reparametrization=True, **every)
+            each[k] = time.perf_counter() - t0
+        t_reparam = each.mean()
         t0 = time.perf_counter()
         d0 = np.array([cl.distance(a, b, modulo_starting_point=True, **every) for a, b in couples])
         t_plain = (time.perf_counter() - t0) / pairs
@@ -449,9 +453,11 @@ def bench_shape_space(sizes=(32, 64, 128), pairs=10, growth=(32, 64, 128, 256, 5
             for a, b in couples[:srv_pairs]:
                 srv_distance(a, b)
             t_srv = (time.perf_counter() - t0) / srv_pairs
-            srv_columns = f"{1e3 * t_srv:>11.0f} {t_srv / t_reparam:>13.0f}"
+            # the ratio on the same pairs: the first ones, whose cost may differ from the mean of all
+            srv_columns = f"{1e3 * t_srv:>11.0f} {1e3 * each[:srv_pairs].mean():>14.1f} " \
+                          f"{t_srv / each[:srv_pairs].mean():>13.0f}"
         else:
-            srv_columns = f"{'-':>11} {'-':>13}"
+            srv_columns = f"{'-':>11} {'-':>14} {'-':>13}"
         second = 0
         for a, b in couples:                  # the values of the two sides' searches, lifts as the route builds them
             A, B = (matching.unit_lift(*_lift_parts(c)) for c in (a, b))
