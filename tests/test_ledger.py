@@ -10,9 +10,11 @@ import ast
 import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
+import curvelib as cl
 from curvelib.verification import load_ledger
 from curvelib.verification.mutants import MUTANTS
 
@@ -112,6 +114,28 @@ def test_every_mutant_applies_to_the_current_source():
     counts = {m.name: (PACKAGE / m.path).read_text().count(m.old) for m in MUTANTS}
     assert all(n == 1 for n in counts.values()), {k: n for k, n in counts.items() if n != 1}
     assert len({m.name for m in MUTANTS}) == len(MUTANTS)
+
+
+def test_a_mutant_of_a_compiled_function_recompiles_the_kernels_that_call_it(tmp_path):
+    """numba's cache of a kernel does not see a change in another file: a mutant of curvelib/_compiled.py (whose
+    _argsort the matching kernels call) must reach the copy without the matching kernels' cached code, or they run
+    the unmutated sort (seen: a broken _argsort passed the kernels' test with the copied cache, failed it without);
+    a mutant of a file that no other compiled file imports keeps every cache."""
+    from curvelib.verification.mutants import PACKAGE, apply_mutant, compiled_importers
+
+    assert compiled_importers("_compiled.py") == ["planar/_compiled_matching.py"]
+    assert compiled_importers("_compiled_geodesic.py") == ["_compiled_elastic.py"]
+    assert compiled_importers("planar/_compiled_stiefel.py") == []
+    t = np.linspace(0, 2 * np.pi, 13)[:-1]
+    c = np.stack([np.cos(t), np.sin(t) + 0.2 * np.cos(2 * t)], 1)
+    cl.distance(c, 1.1 * c[:10], modulo_rotations=True, modulo_reparametrization=True)     # the caches exist
+    cached = sorted(p.name for p in (PACKAGE / "planar/__pycache__").glob("_compiled_matching.*.nb[ci]"))
+    assert cached
+    by_name = {m.name: m for m in MUTANTS}
+    for name, kept in (("sweep-kernel-drops-reflection", []), ("gradient-drops-n-part", cached)):
+        root = apply_mutant(by_name[name], tmp_path / name)
+        assert sorted(p.name for p in (root / "curvelib/planar/__pycache__").glob("_compiled_matching.*.nb[ci]")) \
+            == kept, name
 
 
 def test_a_mutant_runs_the_rows_that_call_its_function(ledger):

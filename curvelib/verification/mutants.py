@@ -37,7 +37,8 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
-__all__ = ["Mutant", "MUTANTS", "KillMatrix", "apply_mutant", "run_mutants", "trace_ledger", "rows_that_see"]
+__all__ = ["Mutant", "MUTANTS", "KillMatrix", "apply_mutant", "compiled_importers", "run_mutants", "trace_ledger",
+           "rows_that_see"]
 
 PACKAGE = Path(__file__).resolve().parents[1]
 
@@ -320,11 +321,46 @@ MUTANTS = [
 ]
 
 
+def compiled_importers(path: str) -> list:
+    """The package's files of cached compiled kernels (``cache=True``) that import from ``path`` (relative to the
+    package), directly or through one another, sorted.
+
+    numba keys a kernel's cache by its own file only: a kernel that calls a compiled function of another file keeps
+    its cached machine code when that file changes (a documented limitation of numba's caching), so a mutant of
+    ``path`` must compile these files' kernels again, or it would run in the ones that call it unchanged.
+    """
+    imports = {}
+    for file in PACKAGE.rglob("*.py"):
+        source = file.read_text()
+        if "cache=True" not in source:
+            continue
+        package = ["curvelib", *file.relative_to(PACKAGE).parent.parts]
+        found = set()
+        for node in ast.walk(ast.parse(source)):
+            if isinstance(node, ast.ImportFrom) and node.level:
+                base = package[:len(package) - node.level + 1]
+                found.add(".".join(base + (node.module.split(".") if node.module else [])))
+        imports[file.relative_to(PACKAGE).as_posix()] = found
+
+    def module(rel):
+        return "curvelib." + rel.removesuffix(".py").replace("/", ".")
+
+    stale, todo = set(), [path]
+    while todo:
+        changed = module(todo.pop())
+        for rel, found in imports.items():
+            if changed in found and rel not in stale and rel != path:
+                stale.add(rel)
+                todo.append(rel)
+    return sorted(stale)
+
+
 def apply_mutant(mutant: Mutant, dest: Path) -> Path:
     """Copy the package to ``dest/curvelib`` and apply ``mutant``; returns the copy's root ``dest``."""
     target = Path(dest) / "curvelib"
     # numba's compiled kernels are cached in __pycache__, keyed by their file's contents: a copy keeps them,
-    # so only a mutated file's kernels compile again (seconds each); byte code is left behind
+    # so only a mutated file's kernels compile again (seconds each), and those of the files that import from it
+    # (compiled_importers); byte code is left behind
     shutil.copytree(PACKAGE, target, ignore=shutil.ignore_patterns("*.pyc"))
     path = target / mutant.path
     source = path.read_text()
@@ -333,6 +369,10 @@ def apply_mutant(mutant: Mutant, dest: Path) -> Path:
         raise RuntimeError(f"mutant {mutant.name}: its target occurs {count} times in {mutant.path} "
                            "(exactly once expected): update the mutant to the current source")
     path.write_text(source.replace(mutant.old, mutant.new))
+    for rel in compiled_importers(mutant.path):
+        importer = target / rel
+        for cached in (importer.parent / "__pycache__").glob(f"{importer.stem}.*.nb[ci]"):
+            cached.unlink()
     return Path(dest)
 
 
