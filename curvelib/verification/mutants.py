@@ -340,6 +340,8 @@ def compiled_importers(path: str) -> list:
             if isinstance(node, ast.ImportFrom) and node.level:
                 base = package[:len(package) - node.level + 1]
                 found.add(".".join(base + (node.module.split(".") if node.module else [])))
+            elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith("curvelib"):
+                found.add(node.module)
         imports[file.relative_to(PACKAGE).as_posix()] = found
 
     def module(rel):
