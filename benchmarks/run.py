@@ -432,18 +432,25 @@ def bench_shape_space(sizes=(32, 64, 128), pairs=10, growth=(32, 64, 128, 256, 5
     srv = available()
     if not srv:
         print("(fdasrsf is not installed: pip install -e '.[bench]' for its column)")
-    print(f"{'n':>5} {'reparam ms/pair':>16} {'starting point ms':>18} {'ratio':>7} {'fdasrsf ms':>11} "
-          f"{'ours on those':>14} {'fdasrsf/ours':>13} {'mean d':>8} {'mean d without':>15} {'second side better':>19} "
-          f"{'6 starts: longer in':>20} {'by at most':>11}")
+    print(f"(reparam: with the search's two sides in two threads, matching.THREADS = {matching.THREADS}; one thread: "
+          "the same pairs one side after the other, each pair timed alternately with the two; the same distances)")
+    print(f"{'n':>5} {'reparam ms/pair':>16} {'one thread':>11} {'starting point ms':>18} {'ratio':>7} {'fdasrsf ms':>11} "
+          f"{'ours on those':>14} {'fdasrsf/ours':>13} {'one thread':>11} {'mean d':>8} {'mean d without':>15} "
+          f"{'second side better':>19} {'6 starts: longer in':>20} {'by at most':>11}")
     for n in sizes:
         cells = [cl.resample(outlines[i], n) for i in pick]
         couples = [(cells[2 * k], cells[2 * k + 1]) for k in range(pairs)]
         cl.distance(*couples[0], modulo_reparametrization=True, **every)                 # compiled once
-        d, each = np.empty(pairs), np.empty(pairs)
+        d, each, alone = np.empty(pairs), np.empty(pairs), np.empty(pairs)
         for k, (a, b) in enumerate(couples):
             t0 = time.perf_counter()
             d[k] = cl.distance(a, b, modulo_reparametrization=True, **every)
             each[k] = time.perf_counter() - t0
+            with matching.search_threads(1):
+                t0 = time.perf_counter()
+                same = cl.distance(a, b, modulo_reparametrization=True, **every)
+                alone[k] = time.perf_counter() - t0
+            assert same == d[k], (n, k, same, d[k])
         t_reparam = each.mean()
         t0 = time.perf_counter()
         d0 = np.array([cl.distance(a, b, modulo_starting_point=True, **every) for a, b in couples])
@@ -455,9 +462,9 @@ def bench_shape_space(sizes=(32, 64, 128), pairs=10, growth=(32, 64, 128, 256, 5
             t_srv = (time.perf_counter() - t0) / srv_pairs
             # the ratio on the same pairs: the first ones, whose cost may differ from the mean of all
             srv_columns = f"{1e3 * t_srv:>11.0f} {1e3 * each[:srv_pairs].mean():>14.1f} " \
-                          f"{t_srv / each[:srv_pairs].mean():>13.0f}"
+                          f"{t_srv / each[:srv_pairs].mean():>13.0f} {t_srv / alone[:srv_pairs].mean():>11.0f}"
         else:
-            srv_columns = f"{'-':>11} {'-':>14} {'-':>13}"
+            srv_columns = f"{'-':>11} {'-':>14} {'-':>13} {'-':>11}"
         second = 0
         for a, b in couples:                  # the values of the two sides' searches, lifts as the route builds them
             A, B = (matching.unit_lift(*_lift_parts(c)) for c in (a, b))
@@ -470,7 +477,8 @@ def bench_shape_space(sizes=(32, 64, 128), pairs=10, growth=(32, 64, 128, 256, 5
             d6 = np.array([cl.distance(a, b, modulo_reparametrization=True, **every) for a, b in couples])
         finally:
             matching.SEEDS = seeds
-        print(f"{n:>5} {1e3 * t_reparam:>16.1f} {1e3 * t_plain:>18.2f} {t_reparam / t_plain:>7.0f} {srv_columns} "
+        print(f"{n:>5} {1e3 * t_reparam:>16.1f} {1e3 * alone.mean():>11.1f} {1e3 * t_plain:>18.2f} "
+              f"{t_reparam / t_plain:>7.0f} {srv_columns} "
               f"{d.mean():>8.4f} {d0.mean():>15.4f} {second:>16}/{pairs} {int(np.sum(d > d6 + 1e-9)):>17}/{pairs} "
               f"{np.max(d - d6):>11.1e}")
     # how the cost grows with n: one pair of cells resampled, the best of three runs

@@ -36,6 +36,7 @@ from .planar.alignment import grassmann_row
 from .planar.exact import EXACT_ROUTES
 from .planar.grassmann import grassmann_log
 from .planar.lift import closed_frame
+from .planar.matching import search_threads
 from .planar.shape_space import reparametrization_route
 from .shooting import shooting_route
 
@@ -267,14 +268,18 @@ class DistanceMatrix(np.ndarray):
 
 
 def _pair_rows(args):
-    """Worker of :func:`distance_matrix`: row ``i`` against the shapes ``j > i`` (one BLAS thread), and its failures."""
-    i, shapes, options = args
+    """Worker of :func:`distance_matrix`: row ``i`` against the shapes ``j > i`` (one BLAS thread), and its failures;
+    on an executor (``pooled``) the matching's search in one thread too (the workers fill the cores)."""
+    i, shapes, options, pooled = args
+    limit = contextlib.ExitStack()
     try:
         from threadpoolctl import threadpool_limits
     except ImportError:                                        # the parallel extra is missing: BLAS runs as it is
-        limit = contextlib.nullcontext()
+        pass
     else:
-        limit = threadpool_limits(1)
+        limit.enter_context(threadpool_limits(1))
+    if pooled:
+        limit.enter_context(search_threads(1))
     with limit:
         batch = BATCHED_ROUTES.get(options.route)
         if batch is not None:
@@ -303,7 +308,9 @@ def distance_matrix(shapes, *, executor=None, progress=None, errors: str = "rais
         Where the rows are computed (a ``ProcessPoolExecutor``, or a dask.distributed ``Client``'s
         ``get_executor()``; on macOS and Windows, where processes are spawned, create the pool under
         ``if __name__ == "__main__":``).  Each task is one row ``i`` against the shapes ``j > i`` and limits
-        its BLAS to one thread (``threadpoolctl``, the ``parallel`` extra).  ``None``: in this process.
+        its BLAS to one thread (``threadpoolctl``, the ``parallel`` extra) and the matching's search modulo
+        reparametrization to one (:data:`curvelib.planar.matching.THREADS`).  ``None``: in this process (the
+        search in two threads where there are cores).
     progress : bool, optional
         Show a ``tqdm`` progress bar over the pairs (``None``: when there are more than 2000 pairs and
         tqdm is installed).
@@ -343,7 +350,7 @@ def distance_matrix(shapes, *, executor=None, progress=None, errors: str = "rais
         check_one_orientation(polygons.P, hint="; or, modulo reparametrization, pass modulo_reversal=True"
                               if parsed.modulo_reparametrization else "")
     D = np.zeros((m, m)).view(DistanceMatrix)
-    tasks = [(i, polygons, parsed) for i in range(m - 1)]
+    tasks = [(i, polygons, parsed, executor is not None) for i in range(m - 1)]
     bar = _progress_bar(progress, m * (m - 1) // 2)
     failures = []
     try:

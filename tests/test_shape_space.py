@@ -6,6 +6,9 @@ inequality on cells (d), a clockwise copy (e), a continuous optimiser of smooth 
 against their references in curvelib.verification.matching_reference.
 """
 
+import os
+import threading
+
 import numpy as np
 import pytest
 
@@ -472,3 +475,86 @@ def test_a_hinted_matching_is_measured_beside_the_search(monkeypatch):
     hinted = reparametrization_route(pair, options, hints=(wider.matching,))
     assert hinted.distance == pytest.approx(wider.distance, rel=1e-12)
     assert "hint" in hinted.found
+
+
+def _threads_of_the_sides(monkeypatch):
+    """The names of the threads that run the search's sides, recorded as they run."""
+    names = []
+    one_way = mt._one_way
+
+    def recorded(*args):
+        names.append(threading.current_thread().name)
+        return one_way(*args)
+
+    monkeypatch.setattr(mt, "_one_way", recorded)
+    return names
+
+
+def test_the_two_sides_run_at_once_with_the_same_numbers(rng, monkeypatch):
+    """With two threads the second side runs in the helper thread while the first runs in the caller's, and the
+    matchings are those of one thread, bitwise (a shared workspace or a side searched twice would differ)."""
+    names = _threads_of_the_sides(monkeypatch)
+    options = dict(closed=True, rotations=True)
+    for n1, n2 in ((9, 9), (12, 7), (16, 21)):
+        A, B = (mt.unit_lift(*_edges_and_length(closed_polygon(rng, n))) for n in (n1, n2))
+        monkeypatch.setattr(mt, "THREADS", 1)
+        names.clear()
+        alone = mt.candidates(A, B, **options)
+        assert names == [threading.current_thread().name] * 2
+        monkeypatch.setattr(mt, "THREADS", 2)
+        names.clear()
+        both = mt.candidates(A, B, **options)
+        helper = [name for name in names if name.startswith("curvelib-matching")]
+        assert len(names) == 2 and len(helper) == 1 and threading.current_thread().name in names
+        assert len(alone) == len(both) == 4
+        for m1, m2 in zip(alone, both):
+            assert np.array_equal(m1.x, m2.x) and np.array_equal(m1.y, m2.y)
+            assert (m1.angle, m1.value) == (m2.angle, m2.value)
+        with mt.search_threads(1):                                      # overridden in this thread only
+            names.clear()
+            mt.candidates(A, B, **options)
+            assert names == [threading.current_thread().name] * 2
+    with pytest.raises(ValueError, match="count must be 1 or 2, got 3"):
+        with mt.search_threads(3):
+            pass
+
+
+def _edges_and_length(c):
+    z = c[:, 0] + 1j * c[:, 1]
+    e = np.roll(z, -1) - z
+    return e, np.abs(e).sum()
+
+
+def test_a_matrix_on_an_executor_searches_in_one_thread(rng, monkeypatch):
+    """distance_matrix's tasks on an executor (its workers fill the cores) search each side in the worker's thread,
+    the same numbers as in this process with the helper thread."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    monkeypatch.setattr(mt, "THREADS", 2)
+    names = _threads_of_the_sides(monkeypatch)
+    shapes = [closed_polygon(rng, n) for n in (8, 11, 9)]
+    options = dict(modulo_rotations=True, modulo_reparametrization=True)
+    here = cl.distance_matrix(shapes, **options)
+    assert any(name.startswith("curvelib-matching") for name in names)
+    names.clear()
+    with ThreadPoolExecutor(2, thread_name_prefix="worker") as pool:
+        pooled = cl.distance_matrix(shapes, executor=pool, **options)
+    assert names and all(name.startswith("worker") for name in names)
+    assert np.array_equal(here, pooled)
+
+
+def _distance_in_a_child(c1, c2):
+    return cl.distance(c1, c2, modulo_rotations=True, modulo_reparametrization=True)
+
+
+def test_a_forked_child_starts_its_own_helper_thread(rng, monkeypatch):
+    """A process forked after the parent's helper thread started (a multiprocessing pool of fork) does not inherit the
+    thread: it starts its own instead of waiting forever on the parent's queue."""
+    import multiprocessing
+
+    monkeypatch.setattr(mt, "THREADS", 2)
+    c1, c2 = closed_polygon(rng, 10), closed_polygon(rng, 12)
+    expected = _distance_in_a_child(c1, c2)
+    assert os.getpid() in mt._helpers                                # the parent's helper is running
+    with multiprocessing.get_context("fork").Pool(1) as pool:
+        assert pool.apply_async(_distance_in_a_child, (c1, c2)).get(timeout=120) == expected

@@ -50,7 +50,7 @@ starts need not cross, and the best choice on one line moves up with the point o
    found (:data:`GRID_ROUNDS` in all);
 5. all of it from the other side as well (the second polygon matched to the first, the path read backwards): the
    two searches put their grids on different polygons and find different paths (how often the second side finds
-   the better one: ``make bench``).
+   the better one: ``make bench``); the two at once, in two threads (:data:`THREADS`).
 
 The grid of step 3 loses a fixed share of :math:`1 - F` however fine the polygons (its crossings are off the best
 ones by a share of an edge); step 4 removes that loss, so two samplings of one curve come out at a distance that
@@ -64,6 +64,10 @@ angles, against a continuous optimiser and by the convergence of two samplings o
 
 from __future__ import annotations
 
+import contextlib
+import os
+import threading
+from concurrent.futures import ThreadPoolExecutor
 from typing import NamedTuple
 
 import numpy as np
@@ -85,7 +89,8 @@ from ._compiled_matching import path_value as compiled_path_value
 
 __all__ = ["Matching", "unit_lift", "grid_points", "match", "candidates", "path_value", "registered_pair",
            "common_refinement", "SEEDS", "ROUNDS", "GRID_ROUNDS", "COARSE_EDGES", "SCREEN_POINTS", "SCREEN_ANGLES",
-           "SCREEN_BAND", "SCREEN_KEEP", "SCREEN_SWEEPS", "SWEEPS", "EXTRAPOLATE", "POLISH_TOL"]
+           "SCREEN_BAND", "SCREEN_KEEP", "SCREEN_SWEEPS", "SWEEPS", "EXTRAPOLATE", "POLISH_TOL", "THREADS",
+           "search_threads"]
 
 #: Starts (closed curves) followed through the whole search, from each side.
 SEEDS = 2
@@ -111,6 +116,11 @@ SWEEPS = 20000
 EXTRAPOLATE = 4
 #: The ascent stops when a sweep raises the value by at most this share of it.
 POLISH_TOL = 1e-10
+#: Threads of the search: with 2, the two sides' searches (step 5) run at once, the second in a helper thread (the
+#: compiled loops release the GIL; the same numbers as one after the other); 1: one after the other.  The default:
+#: 2 where this process may run on more than one core.  :func:`search_threads` overrides it in one thread.
+THREADS = 2 if len(os.sched_getaffinity(0) if hasattr(os, "sched_getaffinity") else range(os.cpu_count() or 1)) > 1 \
+    else 1
 
 
 def grid_points(k1: int, k2: int) -> int:
@@ -306,8 +316,54 @@ def candidates(A, B, *, closed: bool, rotations: bool) -> list:
     The value :math:`F` is the chordal part of the distance; the geodesic distance of the registered pair is
     monotone in it for open curves, not always for closed ones (:math:`\sqrt{\theta_1^2 + \theta_2^2}` against
     :math:`\cos\theta_1 + \cos\theta_2`), so the route measures every candidate exactly."""
-    found = _one_way(A, B, closed, rotations) + [_inverse(m) for m in _one_way(B, A, closed, rotations)]
+    one, other = _both_ways(A, B, closed, rotations)
+    found = one + [_inverse(m) for m in other]
     return sorted(found, key=lambda m: -m.value)
+
+
+_override = threading.local()                                     # search_threads' value, per thread
+_helpers = {}                                                     # the helper thread's pool, by process id
+
+
+@contextlib.contextmanager
+def search_threads(count: int):
+    """Within the ``with`` block, in this thread only, the search uses ``count`` threads (1 or 2) instead of
+    :data:`THREADS`: :func:`curvelib.distance_matrix`'s tasks on an executor take 1 (its workers fill the cores)."""
+    if count not in (1, 2):
+        raise ValueError(f"count must be 1 or 2, got {count!r}")
+    before = getattr(_override, "count", None)
+    _override.count = count
+    try:
+        yield
+    finally:
+        _override.count = before
+
+
+def _helper():
+    """The pool of the helper thread of this process (a forked child starts its own: the parent's thread is not
+    copied), or None when the search runs in one thread."""
+    count = getattr(_override, "count", None) or THREADS
+    if count < 2:
+        return None
+    pid = os.getpid()
+    if pid not in _helpers:
+        _helpers.clear()
+        _helpers[pid] = ThreadPoolExecutor(1, thread_name_prefix="curvelib-matching")
+    return _helpers[pid]
+
+
+def _both_ways(A, B, closed, rotations):
+    """``(_one_way(A, B), _one_way(B, A))``: the second in the helper thread while this one runs the first, if
+    :func:`_helper` gives one."""
+    helper = _helper()
+    if helper is None:
+        return _one_way(A, B, closed, rotations), _one_way(B, A, closed, rotations)
+    other = helper.submit(_one_way, B, A, closed, rotations)
+    try:
+        one = _one_way(A, B, closed, rotations)
+    finally:
+        backwards = other.result()                                 # waited for also when the first side raised
+    return one, backwards
 
 
 def _one_way(A, B, closed, rotations) -> list:

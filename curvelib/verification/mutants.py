@@ -37,6 +37,8 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..planar.matching import search_threads
+
 __all__ = ["Mutant", "MUTANTS", "KillMatrix", "apply_mutant", "compiled_importers", "run_mutants", "trace_ledger",
            "rows_that_see"]
 
@@ -246,6 +248,9 @@ MUTANTS = [
     Mutant("grid-values-short-by-one", "the screening's shared grid values of a column stop one point short of the "
            "band (the programme reads a stale or unset value)", "planar/_compiled_matching.py",
            "    for b in range(filled[i, 1] + 1, hi_b + 1):", "    for b in range(filled[i, 1] + 1, hi_b):"),
+    Mutant("helper-searches-the-first-side-again", "with two threads the helper thread matches the first polygon to "
+           "the second, as this thread does, instead of the second to the first", "planar/matching.py",
+           "helper.submit(_one_way, B, A, closed, rotations)", "helper.submit(_one_way, A, B, closed, rotations)"),
     Mutant("reversal-never-searched", "modulo_reversal accepted but the second polygon never matched backwards",
            "planar/shape_space.py",
            "    for backwards in ((False, True) if options.modulo_reversal else (False,)):\n        second",
@@ -420,7 +425,10 @@ def trace_ledger(entries) -> dict:
             threading.setprofile(profile)
             sys.setprofile(profile)
             try:
-                entry.run(catch=True)
+                # the matching's second side in this thread: a helper thread started before (or by an earlier entry)
+                # would not report its frames to this entry's profile
+                with search_threads(1):
+                    entry.run(catch=True)
             finally:
                 sys.setprofile(None)
                 threading.setprofile(None)
