@@ -8,7 +8,7 @@ import numpy as np
 
 __all__ = ["BoundaryGeodesic", "boundary_result", "STATUSES_WITH_DISTANCE"]
 
-#: The statuses whose distance is a number: a geodesic reached the target, the curves coincide, or the distance is
+#: The statuses whose distance is a number.  A geodesic reached the target, the curves coincide, or the distance is
 #: the infimum over paths of polygons (the shortest path collapses an edge).
 STATUSES_WITH_DISTANCE = ("converged", "identical", "collapse")
 

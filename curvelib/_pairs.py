@@ -22,7 +22,7 @@ from ._validation import _FLOAT, as_polygon, check_closed
 __all__ = ["PolygonPair", "PolygonSet", "pair_of", "polygon_set", "pair_from_set", "plain_planar", "reversed_second",
            "swapped_pair", "ragged_polygon_set"]
 
-#: The named tuples below are made by ``tuple.__new__`` (what ``_make`` calls): in C, no Python frame on the fast path.
+#: The named tuples below are made by ``tuple.__new__`` (what ``_make`` calls), in C, no Python frame on the fast path.
 _new = tuple.__new__
 
 

@@ -43,10 +43,10 @@ from .shooting import shooting_route
 __all__ = ["geodesic_between", "distance", "BoundaryGeodesic", "distance_matrix", "DistanceMatrix", "grassmann_distance",
            "path_length", "ROUTES", "solve", "fall_back"]
 
-#: Every route by name (:mod:`curvelib._routes`): ``Route(solve, number)``; ``solve(pair, options)`` returns the
-#: route's solution.
+#: Every route by name (:mod:`curvelib._routes`), each a ``Route(solve, number)`` whose ``solve(pair, options)``
+#: returns the route's solution.
 ROUTES = {**EXACT_ROUTES, "reparametrization": Route(reparametrization_route), "shooting": Route(shooting_route)}
-#: Routes with a batched form for :func:`distance_matrix`: ``row(shapes, i, options)``, the distances of
+#: Routes with a batched form for :func:`distance_matrix`, each ``row(shapes, i, options)`` giving the distances of
 #: ``shapes[i]`` to ``shapes[i + 1:]``, the same numbers as the route one pair at a time.
 BATCHED_ROUTES = {"grassmann": grassmann_row}
 

@@ -27,7 +27,7 @@ from .rotations import rotation_generators
 
 __all__ = ["ShootingSolution", "shooting_route"]
 
-#: Budget of right-hand-side evaluations of one shot inside the Newton iteration: a trial step that
+#: Budget of right-hand-side evaluations of one shot inside the Newton iteration.  A trial step that
 #: would need more (a velocity far too large, a near-collapse) counts as a failed trial.
 _MAX_NFEV = 4_000
 

@@ -547,6 +547,7 @@ def _distance_in_a_child(c1, c2):
     return cl.distance(c1, c2, modulo_rotations=True, modulo_reparametrization=True)
 
 
+@pytest.mark.filterwarnings("ignore:This process .* is multi-threaded, use of fork:DeprecationWarning")
 def test_a_forked_child_starts_its_own_helper_thread(rng, monkeypatch):
     """A process forked after the parent's helper thread started (a multiprocessing pool of fork) does not inherit the
     thread: it starts its own instead of waiting forever on the parent's queue."""

@@ -23,7 +23,7 @@ def _sinc(s):
     return math.sin(s) / s if s != 0.0 else 1.0
 
 
-#: Scalar backend: Python floats.
+#: Scalar backend, on Python floats.
 MATH = SimpleNamespace(cos=math.cos, sin=math.sin, atan2=math.atan2, sqrt=math.sqrt, sinc=_sinc,
                        where=lambda c, a, b: a if c else b, maximum=max)
 #: Array backend.

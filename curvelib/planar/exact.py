@@ -31,7 +31,8 @@ from .solution import PlanarDistance
 
 __all__ = ["EXACT_ROUTES", "planar_distance"]
 
-#: The exact routes by name (:mod:`curvelib._routes`): ``Route(solve, number)``, ``solve(pair, options) -> PlanarDistance``.
+#: The exact routes by name (:mod:`curvelib._routes`), each a ``Route(solve, number)`` with
+#: ``solve(pair, options) -> PlanarDistance``.
 EXACT_ROUTES = {
     "open": Route(open_route, open_number),
     "open modulo rotations": Route(open_route),

@@ -161,7 +161,7 @@ def exact_planar_geodesic(c0, u0, t, *, closed: bool = True, collapse_tol: float
 #: The closed form follows a geodesic whose lift turns through at most this many radians (deciding a collapse costs
 #: time in proportion), and whose length changes by at most this factor's logarithm...
 MAX_TURN = 1e4
-#: ... e^(2 MAX_LOG_RATE) at most: the length of a G-geodesic grows or shrinks like exp(2 rho t).
+#: ... e^(2 MAX_LOG_RATE) at most (the length of a G-geodesic grows or shrinks like exp(2 rho t)).
 MAX_LOG_RATE = 50.0
 
 

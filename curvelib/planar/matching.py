@@ -102,7 +102,7 @@ GRID_ROUNDS = 1
 COARSE_EDGES = 128
 #: Points per edge in the screening of the starts.
 SCREEN_POINTS = 2
-#: Runs of starts by the angle of their straight path (rotations): the angles' bins in ``[0, pi)``.
+#: Runs of starts by the angle of their straight path (rotations), the number of the angles' bins in ``[0, pi)``.
 SCREEN_ANGLES = 16
 #: The first path of a run is sought within this share of a turn of the last path of the run before.
 SCREEN_BAND = 0.125
@@ -112,13 +112,13 @@ SCREEN_KEEP = 6
 SCREEN_SWEEPS = 8
 #: Sweeps of the coordinate ascent, at most.
 SWEEPS = 20000
-#: Plain sweeps of the ascent between extrapolations of its steps (0: none).
+#: Plain sweeps of the ascent between extrapolations of its steps (0 for none).
 EXTRAPOLATE = 4
 #: The ascent stops when a sweep raises the value by at most this share of it.
 POLISH_TOL = 1e-10
-#: Threads of the search: with 2, the two sides' searches (step 5) run at once, the second in a helper thread (the
-#: compiled loops release the GIL; the same numbers as one after the other); 1: one after the other.  The default:
-#: 2 where this process may run on more than one core.  :func:`search_threads` overrides it in one thread.
+#: Threads of the search, 1 or 2.  With 2 the two sides' searches (step 5) run at once, the second in a helper thread
+#: (the compiled loops release the GIL; the same numbers as one after the other), with 1 one after the other.  The
+#: default is 2 where this process may run on more than one core; :func:`search_threads` overrides it in one thread.
 THREADS = 2 if len(os.sched_getaffinity(0) if hasattr(os, "sched_getaffinity") else range(os.cpu_count() or 1)) > 1 \
     else 1
 

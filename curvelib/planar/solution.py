@@ -85,7 +85,7 @@ class PlanarDistance(NamedTuple):
 #: What each field of :class:`PlanarDistance` holds (the named tuple's field docstrings).
 _FIELDS = {
     "distance": "The distance (float); ``nan`` if ``status`` is ``\"not_converged\"``.",
-    "status": "``\"converged\"``; ``\"collapse\"`` (the distance is an infimum over paths of polygons: the shortest path "
+    "status": "``\"converged\"``; ``\"collapse\"`` (the distance is an infimum over paths of polygons, the shortest path "
               "passes through a polygon with a collapsed edge, or through the point curve); ``\"not_converged\"`` (the "
               "Stiefel logarithm found no geodesic; ``message`` says why).",
     "message": "What the route did, in words.",

@@ -84,7 +84,7 @@ __all__ = ["StiefelGeodesic", "StiefelLog", "stiefel_exp", "stiefel_log", "frame
 #: Angles of the grid on which the scalar equation of the logarithm is scanned for sign changes.
 GRID = 64
 _TWO_PI = 2 * np.pi
-#: The grid's first angle: an irrational fraction of a cell, so that no grid angle sits on a typical root.
+#: The grid's first angle, an irrational fraction of a cell, so that no grid angle sits on a typical root.
 _GRID_OFFSET = 0.3819660112501051 * _TWO_PI / GRID
 
 

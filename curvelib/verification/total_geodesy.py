@@ -37,7 +37,7 @@ __all__ = ["Deviation", "subdivided", "deviation", "CUTS", "EQUAL"]
 
 #: The shares at which each coarse edge is cut, unequal (a piecewise linear reparametrization; module docstring).
 CUTS = (0.17, 0.45, 0.8)
-#: Equal shares: the coarse polygon linear in the parameter on each coarse edge (Theorem 4.1's setting).
+#: Equal shares, the coarse polygon linear in the parameter on each coarse edge (Theorem 4.1's setting).
 EQUAL = (0.25, 0.5, 0.75)
 
 
