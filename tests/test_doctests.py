@@ -43,10 +43,12 @@ def _attribute_docs():
         for block in re.finditer(r"(?:^[ \t]*#: ?.*\n)+", path.read_text(), re.M):
             lines = [re.sub(r"^[ \t]*#: ?", "", line) for line in block.group(0).splitlines()]
             yield f"{path.relative_to(root)}:{block.group(0).splitlines()[0].strip()[:40]}", "\n".join(lines)
+    seen = set()
     for name in MODULES:
         for _, cls in inspect.getmembers(importlib.import_module(name), inspect.isclass):
-            if not cls.__module__.startswith("curvelib"):
+            if not cls.__module__.startswith("curvelib") or cls in seen:      # each class once (modules re-export)
                 continue
+            seen.add(cls)
             for attribute, value in vars(cls).items():
                 if (isinstance(value, property) or type(value).__name__ == "_tuplegetter") and value.__doc__:
                     yield f"{cls.__module__}.{cls.__name__}.{attribute}", value.__doc__
