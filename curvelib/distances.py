@@ -167,10 +167,11 @@ def geodesic_between(c1, c2, *, closed: bool = True, scale_invariant: bool = Tru
 
     modulo_reparametrization : bool
         Shape space (planar polygons): minimise also over the reparametrizations of ``c2`` (Remark 2.6; for closed
-        curves they include the starting point), which may then have another number of vertices.  The geodesic
-        runs from ``c1`` (subdivided: ``refined``) to the registered ``c2`` (``registered``), both on the common
-        refinement of the ``matching`` (:mod:`curvelib.planar.shape_space`: an exact distance to a genuine
-        reparametrization, found by a heuristic search).
+        curves they include the starting point, so ``modulo_starting_point`` is implied), which may then have another
+        number of vertices.  The geodesic runs from ``c1`` (subdivided: ``refined``) to the registered ``c2``
+        (``registered``), both on the common refinement of the ``matching`` (:mod:`curvelib.planar.shape_space`: an
+        exact distance to a genuine reparametrization, found by a heuristic search, whose two sides run in two threads
+        where there are two cores, :data:`curvelib.planar.matching.THREADS`; in a pool of your own, set it to 1).
     modulo_reversal : bool
         With ``modulo_reparametrization``: the orientation-reversing reparametrizations too (``c2`` traced backwards).
 
