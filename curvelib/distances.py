@@ -45,9 +45,13 @@ __all__ = ["geodesic_between", "distance", "BoundaryGeodesic", "distance_matrix"
 
 #: Every route by name (:mod:`curvelib._routes`), each a ``Route(solve, number)`` whose ``solve(pair, options)``
 #: returns the route's solution.
+#:
+#: :meta hide-value:
 ROUTES = {**EXACT_ROUTES, "reparametrization": Route(reparametrization_route), "shooting": Route(shooting_route)}
 #: Routes with a batched form for :func:`distance_matrix`, each ``row(shapes, i, options)`` giving the distances of
 #: ``shapes[i]`` to ``shapes[i + 1:]``, the same numbers as the route one pair at a time.
+#:
+#: :meta hide-value:
 BATCHED_ROUTES = {"grassmann": grassmann_row}
 
 

@@ -33,6 +33,8 @@ __all__ = ["EXACT_ROUTES", "planar_distance"]
 
 #: The exact routes by name (:mod:`curvelib._routes`), each a ``Route(solve, number)`` with
 #: ``solve(pair, options) -> PlanarDistance``.
+#:
+#: :meta hide-value:
 EXACT_ROUTES = {
     "open": Route(open_route, open_number),
     "open modulo rotations": Route(open_route),
