@@ -323,6 +323,16 @@ def candidates(A, B, *, closed: bool, rotations: bool) -> list:
 
 _override = threading.local()                                     # search_threads' value, per thread
 _helpers = {}                                                     # the helper thread's pool, by process id
+_helpers_lock = threading.Lock()                                  # one pool, if threads of the caller race for it
+
+
+def _fresh_lock_in_a_child():
+    global _helpers_lock
+    _helpers_lock = threading.Lock()                              # a fork may copy the lock held by another thread
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_fresh_lock_in_a_child)
 
 
 @contextlib.contextmanager
@@ -346,10 +356,11 @@ def _helper():
     if count < 2:
         return None
     pid = os.getpid()
-    if pid not in _helpers:
-        _helpers.clear()
-        _helpers[pid] = ThreadPoolExecutor(1, thread_name_prefix="curvelib-matching")
-    return _helpers[pid]
+    with _helpers_lock:
+        if pid not in _helpers:
+            _helpers.clear()
+            _helpers[pid] = ThreadPoolExecutor(1, thread_name_prefix="curvelib-matching")
+        return _helpers[pid]
 
 
 def _both_ways(A, B, closed, rotations):
