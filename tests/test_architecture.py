@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 
 import curvelib as cl
+from curvelib.verification.mutants import module_name, package_imports
 
 PACKAGE = Path(cl.__file__).parent
 
@@ -38,38 +39,6 @@ LAYERS = [
 ]
 
 
-def module_name(path):
-    parts = list(path.relative_to(PACKAGE).with_suffix("").parts)
-    if parts[-1] == "__init__":
-        parts = parts[:-1]
-    return ".".join(parts)
-
-
-def imports():
-    """Every import of a curvelib module by another (at module level or inside functions): ``{module: {imported}}``."""
-    names = {module_name(p) for p in PACKAGE.rglob("*.py")}
-    graph = {}
-    for path in PACKAGE.rglob("*.py"):
-        name = module_name(path)
-        package = name if path.name == "__init__.py" else name.rpartition(".")[0]
-        found = set()
-        for node in ast.walk(ast.parse(path.read_text())):
-            if isinstance(node, ast.ImportFrom) and node.level:
-                base = package.split(".") if package else []
-                base = base[:len(base) - node.level + 1]
-                target = ".".join(base + ([node.module] if node.module else []))
-                for alias in node.names:
-                    full = f"{target}.{alias.name}" if target else alias.name
-                    found.add(full if full in names else target)
-            elif isinstance(node, (ast.Import, ast.ImportFrom)):
-                for alias in node.names if isinstance(node, ast.Import) else [node]:
-                    module = alias.name if isinstance(node, ast.Import) else node.module
-                    if module and (module == "curvelib" or module.startswith("curvelib.")):
-                        found.add(module[len("curvelib."):] if module != "curvelib" else "")
-        graph[name] = found - {name}
-    return graph
-
-
 def layer_of(name):
     for k, layer in enumerate(LAYERS):
         if name in layer:
@@ -78,12 +47,12 @@ def layer_of(name):
 
 
 def test_every_import_goes_down_or_sideways():
-    upward = [(a, b) for a, targets in imports().items() for b in targets if layer_of(b) > layer_of(a)]
+    upward = [(a, b) for a, targets in package_imports().items() for b in targets if layer_of(b) > layer_of(a)]
     assert not upward, f"imports from a lower layer up: {upward}"
 
 
 def test_there_is_no_import_cycle():
-    graph = imports()
+    graph = package_imports()
     state, stack = {}, []
 
     def visit(node):

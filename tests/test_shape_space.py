@@ -493,10 +493,13 @@ def _threads_of_the_sides(monkeypatch):
 def test_the_two_sides_run_at_once_with_the_same_numbers(rng, monkeypatch):
     """With two threads the second side runs in the helper thread while the first runs in the caller's, and the
     matchings are those of one thread, bitwise (a shared workspace or a side searched twice would differ)."""
+    from curvelib._pairs import pair_of
+
     names = _threads_of_the_sides(monkeypatch)
     options = dict(closed=True, rotations=True)
     for n1, n2 in ((9, 9), (12, 7), (16, 21)):
-        A, B = (mt.unit_lift(*_edges_and_length(closed_polygon(rng, n))) for n in (n1, n2))
+        pair = pair_of(closed_polygon(rng, n1), closed_polygon(rng, n2), True, same_shape=False)
+        A, B = mt.unit_lift(pair.e1, pair.L1), mt.unit_lift(pair.e2, pair.L2)
         monkeypatch.setattr(mt, "THREADS", 1)
         names.clear()
         alone = mt.candidates(A, B, **options)
@@ -517,12 +520,6 @@ def test_the_two_sides_run_at_once_with_the_same_numbers(rng, monkeypatch):
     with pytest.raises(ValueError, match="count must be 1 or 2, got 3"):
         with mt.search_threads(3):
             pass
-
-
-def _edges_and_length(c):
-    z = c[:, 0] + 1j * c[:, 1]
-    e = np.roll(z, -1) - z
-    return e, np.abs(e).sum()
 
 
 def test_a_matrix_on_an_executor_searches_in_one_thread(rng, monkeypatch):

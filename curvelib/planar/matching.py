@@ -119,8 +119,7 @@ POLISH_TOL = 1e-10
 #: Threads of the search, 1 or 2.  With 2 the two sides' searches (step 5) run at once, the second in a helper thread
 #: (the compiled loops release the GIL; the same numbers as one after the other), with 1 one after the other.  The
 #: default is 2 where this process may run on more than one core; :func:`search_threads` overrides it in one thread.
-THREADS = 2 if len(os.sched_getaffinity(0) if hasattr(os, "sched_getaffinity") else range(os.cpu_count() or 1)) > 1 \
-    else 1
+THREADS = 2 if (len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1) > 1 else 1
 
 
 def grid_points(k1: int, k2: int) -> int:

@@ -39,8 +39,8 @@ from pathlib import Path
 
 from ..planar.matching import search_threads
 
-__all__ = ["Mutant", "MUTANTS", "KillMatrix", "apply_mutant", "compiled_importers", "run_mutants", "trace_ledger",
-           "rows_that_see"]
+__all__ = ["Mutant", "MUTANTS", "KillMatrix", "apply_mutant", "compiled_importers", "package_imports", "module_name",
+           "run_mutants", "trace_ledger", "rows_that_see"]
 
 PACKAGE = Path(__file__).resolve().parents[1]
 
@@ -326,40 +326,75 @@ MUTANTS = [
 ]
 
 
+def module_name(path: Path) -> str:
+    """The dotted name of the package's file ``path`` relative to the package (``""`` for its ``__init__.py``)."""
+    parts = list(Path(path).relative_to(PACKAGE).with_suffix("").parts)
+    if parts[-1] == "__init__":
+        parts = parts[:-1]
+    return ".".join(parts)
+
+
+def package_imports(*, in_functions: bool = True) -> dict:
+    """Every import of a module of the package by another, ``{module: {imported}}`` in :func:`module_name`'s names
+    (``from . import x`` names the submodule ``x`` if there is one): at module level, and with ``in_functions`` inside
+    functions too (the architecture test reads them all; a compiled kernel sees only its module's globals)."""
+    names = {module_name(p) for p in PACKAGE.rglob("*.py")}
+    graph = {}
+    for path in PACKAGE.rglob("*.py"):
+        name = module_name(path)
+        package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+        tree = ast.parse(path.read_text())
+        inside = set()
+        if not in_functions:
+            for node in ast.walk(tree):
+                if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)):
+                    inside.update(id(n) for n in ast.walk(node) if n is not node)
+        found = set()
+        for node in ast.walk(tree):
+            if id(node) in inside:
+                continue
+            if isinstance(node, ast.ImportFrom) and node.level:
+                base = package.split(".") if package else []
+                base = base[:len(base) - node.level + 1]
+                target = ".".join(base + ([node.module] if node.module else []))
+                for alias in node.names:
+                    full = f"{target}.{alias.name}" if target else alias.name
+                    found.add(full if full in names else target)
+            elif isinstance(node, (ast.Import, ast.ImportFrom)):
+                for alias in node.names if isinstance(node, ast.Import) else [node]:
+                    module = alias.name if isinstance(node, ast.Import) else node.module
+                    if module and (module == "curvelib" or module.startswith("curvelib.")):
+                        found.add(module[len("curvelib."):] if module != "curvelib" else "")
+        graph[name] = found - {name}
+    return graph
+
+
+def _caches_kernels(tree) -> bool:
+    """Whether a module's syntax tree calls ``numba.njit`` (or ``jit``) with ``cache=True``."""
+    return any(isinstance(node, ast.Call) and getattr(node.func, "attr", getattr(node.func, "id", None)) in ("njit", "jit")
+               and any(k.arg == "cache" and getattr(k.value, "value", None) is True for k in node.keywords)
+               for node in ast.walk(tree))
+
+
 def compiled_importers(path: str) -> list:
-    """The package's files of cached compiled kernels (``cache=True``) that import from ``path`` (relative to the
-    package), directly or through one another, sorted.
+    """The package's files of cached compiled kernels (``numba.njit(cache=True, ...)``) that import from ``path``
+    (relative to the package) at module level, directly or through one another, sorted.
 
     numba keys a kernel's cache by its own file only: a kernel that calls a compiled function of another file keeps
     its cached machine code when that file changes (a documented limitation of numba's caching), so a mutant of
     ``path`` must compile these files' kernels again, or it would run in the ones that call it unchanged.
     """
-    imports = {}
-    for file in PACKAGE.rglob("*.py"):
-        source = file.read_text()
-        if "cache=True" not in source:
-            continue
-        package = ["curvelib", *file.relative_to(PACKAGE).parent.parts]
-        found = set()
-        for node in ast.walk(ast.parse(source)):
-            if isinstance(node, ast.ImportFrom) and node.level:
-                base = package[:len(package) - node.level + 1]
-                found.add(".".join(base + (node.module.split(".") if node.module else [])))
-            elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith("curvelib"):
-                found.add(node.module)
-        imports[file.relative_to(PACKAGE).as_posix()] = found
-
-    def module(rel):
-        return "curvelib." + rel.removesuffix(".py").replace("/", ".")
-
-    stale, todo = set(), [path]
+    compiled = {module_name(p): p.relative_to(PACKAGE).as_posix() for p in PACKAGE.rglob("*.py")
+                if _caches_kernels(ast.parse(p.read_text()))}
+    graph = package_imports(in_functions=False)
+    stale, todo = set(), [module_name(PACKAGE / path)]
     while todo:
-        changed = module(todo.pop())
-        for rel, found in imports.items():
-            if changed in found and rel not in stale and rel != path:
-                stale.add(rel)
-                todo.append(rel)
-    return sorted(stale)
+        changed = todo.pop()
+        for name in compiled:
+            if changed in graph[name] and name not in stale and compiled[name] != path:
+                stale.add(name)
+                todo.append(name)
+    return sorted(compiled[name] for name in stale)
 
 
 def apply_mutant(mutant: Mutant, dest: Path) -> Path:
