@@ -117,11 +117,11 @@ def test_every_mutant_applies_to_the_current_source():
 
 
 def test_a_mutant_of_a_compiled_function_recompiles_the_kernels_that_call_it(tmp_path):
-    """numba's cache of a kernel does not see a change in another file: a mutant of curvelib/_compiled.py (whose
-    _argsort the matching kernels call) must reach the copy without the matching kernels' cached code, or they run
-    the unmutated sort (seen: a broken _argsort passed the kernels' test with the copied cache, failed it without);
-    a mutant of a file that no other compiled file imports keeps every cache."""
-    from curvelib.verification.mutants import PACKAGE, apply_mutant, compiled_importers
+    """numba's cache of a kernel does not see a change in another file: a mutant of curvelib/_compiled.py's _argsort
+    (which best_angle of the matching kernels calls) must reach the copy without the cached code of the matching
+    kernels that call it (seen: a broken _argsort passed the kernels' test with the copied cache, failed it without),
+    and with that of the others; a mutant of a kernel that no other file calls keeps every other file's caches."""
+    from curvelib.verification.mutants import PACKAGE, Mutant, apply_mutant, compiled_importers
 
     assert compiled_importers("_compiled.py") == ["planar/_compiled_matching.py"]
     assert compiled_importers("_compiled_geodesic.py") == ["_compiled_elastic.py"]
@@ -131,11 +131,64 @@ def test_a_mutant_of_a_compiled_function_recompiles_the_kernels_that_call_it(tmp
     cl.distance(c, 1.1 * c[:10], modulo_rotations=True, modulo_reparametrization=True)     # the caches exist
     cached = sorted(p.name for p in (PACKAGE / "planar/__pycache__").glob("_compiled_matching.*.nb[ci]"))
     assert cached
+    broken_sort = Mutant("argsort-skips-the-root", "the heap built without its root", "_compiled.py",
+                         "for root in range(n // 2 - 1, -1, -1):", "for root in range(n // 2 - 1, 0, -1):")
+    callers = ("_argsort", "best_angle", "path_value", "crossings_matching")
+    without_callers = [n for n in cached if n.split(".")[1].rsplit("-", 1)[0] not in callers]
+    assert 0 < len(without_callers) < len(cached)
     by_name = {m.name: m for m in MUTANTS}
-    for name, kept in (("sweep-kernel-drops-reflection", []), ("gradient-drops-n-part", cached)):
-        root = apply_mutant(by_name[name], tmp_path / name)
+    for mutant, kept in ((broken_sort, without_callers), (by_name["sweep-kernel-drops-reflection"], cached)):
+        root = apply_mutant(mutant, tmp_path / mutant.name)
         assert sorted(p.name for p in (root / "curvelib/planar/__pycache__").glob("_compiled_matching.*.nb[ci]")) \
-            == kept, name
+            == kept, mutant.name
+
+
+def test_a_mutant_of_a_kernel_recompiles_it_and_its_callers_only():
+    """numba stamps a file's caches with the whole file: a mutant of one kernel keeps the cached code of the file's
+    other kernels (restamped), but not of the mutated one, of the kernels that call it (their machine code holds it)
+    or that read a changed constant, however indirectly; a statement that binds no name makes all stale."""
+    from curvelib.verification.mutants import stale_definitions
+
+    source = (
+        "import math\n"
+        "K = 2.0\n"
+        "H = K * 3\n"
+        "@jit\ndef leaf(x):\n    return x + 1\n"
+        "@jit\ndef middle(x):\n    return leaf(x) * 2\n"
+        "@jit\ndef top(x):\n    return middle(x) - 1\n"
+        "@jit\ndef scaled(x):\n    return H * x\n"
+        "@jit\ndef alone(x):\n    return math.sqrt(x)\n")
+    assert stale_definitions(source, source.replace("x + 1", "x + 2")) == {"leaf", "middle", "top"}
+    assert stale_definitions(source, source.replace("K = 2.0", "K = 2.5")) == {"K", "H", "scaled"}
+    assert stale_definitions(source, source.replace("leaf(x) * 2", "leaf(x) * 3")) == {"middle", "top"}
+    assert stale_definitions(source, source.replace("math.sqrt", "math.exp")) == {"alone"}
+    assert stale_definitions(source, source + "if K:\n    pass\n") is None
+
+
+def test_a_mutants_copy_keeps_the_fresh_kernels_and_drops_the_stale(tmp_path):
+    """A mutant of one matching kernel (curvelib/planar/_compiled_matching.py): in the copy, the kernels it leaves
+    as they were keep their caches, stamped for the mutated file (numba loads them there), and the mutated kernel and
+    its callers have none."""
+    import hashlib
+
+    from numba.core.caching import IndexDataCacheFile
+
+    from curvelib.verification.mutants import apply_mutant
+
+    t = np.linspace(0, 2 * np.pi, 13)[:-1]
+    c = np.stack([np.cos(t), np.sin(t) + 0.2 * np.cos(2 * t)], 1)
+    cl.distance(c, 1.1 * c[:10], modulo_rotations=True, modulo_reparametrization=True)     # the caches exist
+    mutant = {m.name: m for m in MUTANTS}["cell-sign-fixed"]                # in cell_weights, which screen_runs calls
+    root = apply_mutant(mutant, tmp_path)
+    cache = root / "curvelib/planar/__pycache__"
+    stamp = hashlib.sha256((root / "curvelib" / mutant.path).read_bytes()).digest()
+    indexes = {p.name.split(".")[1].rsplit("-", 1)[0]: p.name[:-len(".nbi")]
+               for p in cache.glob("_compiled_matching.*.nbi")}
+    assert "cell_weights" not in indexes and "screen_runs" not in indexes
+    assert {"polish_columns", "band_columns", "straight_angles", "path_value"} <= indexes.keys()
+    assert all(IndexDataCacheFile(str(cache), base, stamp)._load_index() for base in indexes.values())
+    data = {p.name.rsplit(".", 2)[0] for p in cache.glob("_compiled_matching.*.nbc")}
+    assert data == set(indexes.values())
 
 
 def test_a_mutant_runs_the_rows_that_call_its_function(ledger):

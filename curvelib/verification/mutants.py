@@ -25,6 +25,7 @@ the trace wraps their callers' references to them, so a row sees the compiled fu
 from __future__ import annotations
 
 import ast
+import hashlib
 import json
 import os
 import re
@@ -334,6 +335,13 @@ def module_name(path: Path) -> str:
     return ".".join(parts)
 
 
+def _import_target(node: ast.ImportFrom, package: str) -> str:
+    """The module (:func:`module_name`'s name) of a relative ``from ... import`` in a module of ``package``."""
+    base = package.split(".") if package else []
+    base = base[:len(base) - node.level + 1]
+    return ".".join(base + ([node.module] if node.module else []))
+
+
 def package_imports(*, in_functions: bool = True) -> dict:
     """Every import of a module of the package by another, ``{module: {imported}}`` in :func:`module_name`'s names
     (``from . import x`` names the submodule ``x`` if there is one): at module level, and with ``in_functions`` inside
@@ -354,9 +362,7 @@ def package_imports(*, in_functions: bool = True) -> dict:
             if id(node) in inside:
                 continue
             if isinstance(node, ast.ImportFrom) and node.level:
-                base = package.split(".") if package else []
-                base = base[:len(base) - node.level + 1]
-                target = ".".join(base + ([node.module] if node.module else []))
+                target = _import_target(node, package)
                 for alias in node.names:
                     full = f"{target}.{alias.name}" if target else alias.name
                     found.add(full if full in names else target)
@@ -382,7 +388,8 @@ def compiled_importers(path: str) -> list:
 
     numba keys a kernel's cache by its own file only: a kernel that calls a compiled function of another file keeps
     its cached machine code when that file changes (a documented limitation of numba's caching), so a mutant of
-    ``path`` must compile these files' kernels again, or it would run in the ones that call it unchanged.
+    ``path`` must compile again those of these files' kernels that call what it changed (:func:`apply_mutant`), or
+    it would run in them unchanged.
     """
     compiled = {module_name(p): p.relative_to(PACKAGE).as_posix() for p in PACKAGE.rglob("*.py")
                 if _caches_kernels(ast.parse(p.read_text()))}
@@ -401,21 +408,136 @@ def apply_mutant(mutant: Mutant, dest: Path) -> Path:
     """Copy the package to ``dest/curvelib`` and apply ``mutant``; returns the copy's root ``dest``."""
     target = Path(dest) / "curvelib"
     # numba's compiled kernels are cached in __pycache__, keyed by their file's contents: a copy keeps them,
-    # so only a mutated file's kernels compile again (seconds each), and those of the files that import from it
-    # (compiled_importers); byte code is left behind
+    # so only the mutated kernels and those that call them compile again (seconds each; _keep_fresh_kernels), and
+    # those of the files that import from the mutated one (compiled_importers); byte code is left behind
     shutil.copytree(PACKAGE, target, ignore=shutil.ignore_patterns("*.pyc"))
     path = target / mutant.path
-    source = path.read_text()
+    original = path.read_bytes()
+    source = original.decode()
     count = source.count(mutant.old)
     if count != 1:
         raise RuntimeError(f"mutant {mutant.name}: its target occurs {count} times in {mutant.path} "
                            "(exactly once expected): update the mutant to the current source")
     path.write_text(source.replace(mutant.old, mutant.new))
+    stale = _keep_fresh_kernels(path, original) if _caches_kernels(ast.parse(source)) else None
     for rel in compiled_importers(mutant.path):
         importer = target / rel
+        callers = _stale_importers(rel, mutant.path, stale)
         for cached in (importer.parent / "__pycache__").glob(f"{importer.stem}.*.nb[ci]"):
-            cached.unlink()
+            if callers is None or cached.name.split(".")[1].rsplit("-", 1)[0] in callers:
+                cached.unlink()
     return Path(dest)
+
+
+def _stale_importers(importer: str, path: str, stale):
+    """The kernels of the package's compiled file ``importer`` whose cached code holds one of the names ``stale`` of
+    its file ``path`` (mutated): those that name what it imports of them, and their callers; ``None`` (all) if
+    ``stale`` is or if ``importer`` imports ``path`` only through another file (paths relative to the package)."""
+    if stale is None:
+        return None
+    tree = ast.parse((PACKAGE / importer).read_text())
+    name = module_name(PACKAGE / importer)
+    package = name if importer.endswith("__init__.py") else name.rpartition(".")[0]
+    target = module_name(PACKAGE / path)
+    direct = [node for node in tree.body if isinstance(node, ast.ImportFrom) and node.level
+              and _import_target(node, package) == target]
+    if not direct:
+        return None
+    seeds = {alias.asname or alias.name for node in direct for alias in node.names if alias.name in stale}
+    return _stale_closure(_bindings(tree)[0], seeds)
+
+
+def _bindings(tree) -> tuple:
+    """``(definitions, rest)``: the module's top-level statements by the names they bind (``{name: statement}``) and
+    the dumps of the statements that bind none (docstrings, ``if`` blocks ...)."""
+    definitions, rest = {}, []
+    for node in tree.body:
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            definitions[node.name] = node
+        elif isinstance(node, (ast.Assign, ast.AnnAssign, ast.AugAssign, ast.Import, ast.ImportFrom)):
+            targets = node.targets if isinstance(node, ast.Assign) else [getattr(node, "target", None)]
+            names = ([alias.asname or alias.name.partition(".")[0] for alias in node.names]
+                     if isinstance(node, (ast.Import, ast.ImportFrom))
+                     else [n.id for t in targets for n in ast.walk(t) if isinstance(n, ast.Name)])
+            for name in names:
+                definitions[name] = node
+        else:
+            rest.append(ast.dump(node))
+    return definitions, rest
+
+
+def stale_definitions(old: str, new: str):
+    """The top-level names of a module whose compiled code a change of its source from ``old`` to ``new`` makes stale:
+    those whose statement changed (compared without line numbers) and, transitively, those whose statement names
+    one of them (a kernel calling a changed kernel, or reading a changed constant, compiles it in: numba freezes
+    globals).  ``None`` if a statement that binds no name changed (then everything is stale)."""
+    before, rest_before = _bindings(ast.parse(old))
+    after, rest_after = _bindings(ast.parse(new))
+    if rest_before != rest_after:
+        return None
+    return _stale_closure(after, {name for name in before.keys() | after.keys() if name not in before
+                                  or name not in after or ast.dump(before[name]) != ast.dump(after[name])})
+
+
+def _stale_closure(definitions: dict, stale: set) -> set:
+    """``stale`` (names) with every name of ``definitions`` (:func:`_bindings`) whose statement names one of them,
+    transitively."""
+    stale = set(stale)
+    names = {name: {n.id for n in ast.walk(node) if isinstance(n, ast.Name)} for name, node in definitions.items()}
+    grown = True
+    while grown:
+        grown = False
+        for name, used in names.items():
+            if name not in stale and used & stale:
+                stale.add(name)
+                grown = True
+    return stale
+
+
+def _first_line(node) -> int:
+    """The line numba names a kernel's cache by (``co_firstlineno``: its first decorator's)."""
+    return min([node.lineno] + [d.lineno for d in node.decorator_list])
+
+
+def _keep_fresh_kernels(path: Path, original: bytes):
+    """In a copy whose file ``path`` (of compiled kernels) was mutated from the bytes ``original``, keep the cached
+    kernels that the mutation leaves as they were (:func:`stale_definitions`, at the same line) and delete the others.
+
+    numba stamps a file's caches with a hash of the whole file, so the mutation alone would make every kernel of the
+    file compile again (seconds each).  The kept caches' indexes are written again with the mutated file's stamp,
+    through numba's own index class; where anything fails (another numba's format), every cache of the file is
+    deleted, as before.  A kernel kept by mistake would run unmutated: its mutant would survive, loudly.  Returns
+    the stale names (:func:`stale_definitions`), or ``None`` if every cache was deleted."""
+    cache = path.parent / "__pycache__"
+    mutated = path.read_bytes()
+    stale = stale_definitions(original.decode(), mutated.decode())
+    kept = set()
+    try:
+        from numba.core.caching import IndexDataCacheFile, _hash_source_file
+
+        stamps = [hashlib.sha256(text).digest() for text in (original, mutated)]
+        st = path.stat()
+        if stale is None or _hash_source_file(str(path), st.st_mtime, st.st_size) != stamps[1]:
+            raise LookupError("not numba's stamp")
+        before, _ = _bindings(ast.parse(original))
+        after, _ = _bindings(ast.parse(mutated))
+        for name, node in before.items():
+            if (name in stale or not isinstance(node, ast.FunctionDef)
+                    or _first_line(node) != _first_line(after[name])):
+                continue
+            for index in cache.glob(f"{path.stem}.{name}-{_first_line(node)}.py*.nbi"):
+                base = index.name[:-len(".nbi")]
+                overloads = IndexDataCacheFile(str(cache), base, stamps[0])._load_index()
+                if overloads:                                      # fresh for the file as it was
+                    IndexDataCacheFile(str(cache), base, stamps[1])._save_index(overloads)
+                    kept.add(base)
+    except Exception:                                              # any failure: every kernel compiles again
+        kept, stale = set(), None
+    for cached in cache.glob(f"{path.stem}.*.nb[ci]"):
+        stem = cached.name[:-len(".nbi")]                          # an index: base.nbi; data: base.N.nbc
+        if (stem if cached.suffix == ".nbi" else stem.rsplit(".", 1)[0]) not in kept:
+            cached.unlink()
+    return stale
 
 
 @dataclass
