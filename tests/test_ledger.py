@@ -121,7 +121,7 @@ def test_a_mutant_of_a_compiled_function_recompiles_the_kernels_that_call_it(tmp
     (which best_angle of the matching kernels calls) must reach the copy without the cached code of the matching
     kernels that call it (seen: a broken _argsort passed the kernels' test with the copied cache, failed it without),
     and with that of the others; a mutant of a kernel that no other file calls keeps every other file's caches."""
-    from curvelib.verification.mutants import PACKAGE, Mutant, apply_mutant, compiled_importers
+    from curvelib.verification.mutants import PACKAGE, Mutant, apply_mutant, cached_kernel, compiled_importers
 
     assert compiled_importers("_compiled.py") == ["planar/_compiled_matching.py"]
     assert compiled_importers("_compiled_geodesic.py") == ["_compiled_elastic.py"]
@@ -134,7 +134,7 @@ def test_a_mutant_of_a_compiled_function_recompiles_the_kernels_that_call_it(tmp
     broken_sort = Mutant("argsort-skips-the-root", "the heap built without its root", "_compiled.py",
                          "for root in range(n // 2 - 1, -1, -1):", "for root in range(n // 2 - 1, 0, -1):")
     callers = ("_argsort", "best_angle", "path_value", "crossings_matching")
-    without_callers = [n for n in cached if n.split(".")[1].rsplit("-", 1)[0] not in callers]
+    without_callers = [n for n in cached if cached_kernel(n) not in callers]
     assert 0 < len(without_callers) < len(cached)
     by_name = {m.name: m for m in MUTANTS}
     for mutant, kept in ((broken_sort, without_callers), (by_name["sweep-kernel-drops-reflection"], cached)):
@@ -173,7 +173,7 @@ def test_a_mutants_copy_keeps_the_fresh_kernels_and_drops_the_stale(tmp_path):
 
     from numba.core.caching import IndexDataCacheFile
 
-    from curvelib.verification.mutants import apply_mutant
+    from curvelib.verification.mutants import apply_mutant, cached_kernel
 
     t = np.linspace(0, 2 * np.pi, 13)[:-1]
     c = np.stack([np.cos(t), np.sin(t) + 0.2 * np.cos(2 * t)], 1)
@@ -182,7 +182,7 @@ def test_a_mutants_copy_keeps_the_fresh_kernels_and_drops_the_stale(tmp_path):
     root = apply_mutant(mutant, tmp_path)
     cache = root / "curvelib/planar/__pycache__"
     stamp = hashlib.sha256((root / "curvelib" / mutant.path).read_bytes()).digest()
-    indexes = {p.name.split(".")[1].rsplit("-", 1)[0]: p.name[:-len(".nbi")]
+    indexes = {cached_kernel(p.name): p.name[:-len(".nbi")]
                for p in cache.glob("_compiled_matching.*.nbi")}
     assert "cell_weights" not in indexes and "screen_runs" not in indexes
     assert {"polish_columns", "band_columns", "straight_angles", "path_value"} <= indexes.keys()

@@ -6,7 +6,6 @@ inequality on cells (d), a clockwise copy (e), a continuous optimiser of smooth 
 against their references in curvelib.verification.matching_reference.
 """
 
-import os
 import threading
 
 import numpy as np
@@ -553,6 +552,6 @@ def test_a_forked_child_starts_its_own_helper_thread(rng, monkeypatch):
     monkeypatch.setattr(mt, "THREADS", 2)
     c1, c2 = closed_polygon(rng, 10), closed_polygon(rng, 12)
     expected = _distance_in_a_child(c1, c2)
-    assert os.getpid() in mt._helpers                                # the parent's helper is running
+    assert mt._helper_pool is not None                               # the parent's helper is running
     with multiprocessing.get_context("fork").Pool(1) as pool:
         assert pool.apply_async(_distance_in_a_child, (c1, c2)).get(timeout=120) == expected

@@ -321,17 +321,19 @@ def candidates(A, B, *, closed: bool, rotations: bool) -> list:
 
 
 _override = threading.local()                                     # search_threads' value, per thread
-_helpers = {}                                                     # the helper thread's pool, by process id
-_helpers_lock = threading.Lock()                                  # one pool, if threads of the caller race for it
+_helper_pool = None                                               # the helper thread's pool, once made
+_helper_lock = threading.Lock()                                   # one pool, if threads of the caller race for it
 
 
-def _fresh_lock_in_a_child():
-    global _helpers_lock
-    _helpers_lock = threading.Lock()                              # a fork may copy the lock held by another thread
+def _fresh_helper_in_a_child():
+    """After a fork: no pool (the parent's thread is not copied, so the child makes its own) and a fresh lock (the
+    fork may have copied it held by another thread)."""
+    global _helper_pool, _helper_lock
+    _helper_pool, _helper_lock = None, threading.Lock()
 
 
 if hasattr(os, "register_at_fork"):
-    os.register_at_fork(after_in_child=_fresh_lock_in_a_child)
+    os.register_at_fork(after_in_child=_fresh_helper_in_a_child)
 
 
 @contextlib.contextmanager
@@ -349,17 +351,16 @@ def search_threads(count: int):
 
 
 def _helper():
-    """The pool of the helper thread of this process (a forked child starts its own: the parent's thread is not
-    copied), or None when the search runs in one thread."""
+    """The pool of the helper thread of this process (a forked child makes its own), or None when the search runs in
+    one thread."""
+    global _helper_pool
     count = getattr(_override, "count", None) or THREADS
     if count < 2:
         return None
-    pid = os.getpid()
-    with _helpers_lock:
-        if pid not in _helpers:
-            _helpers.clear()
-            _helpers[pid] = ThreadPoolExecutor(1, thread_name_prefix="curvelib-matching")
-        return _helpers[pid]
+    with _helper_lock:
+        if _helper_pool is None:
+            _helper_pool = ThreadPoolExecutor(1, thread_name_prefix="curvelib-matching")
+        return _helper_pool
 
 
 def _both_ways(A, B, closed, rotations):

@@ -335,6 +335,13 @@ def module_name(path: Path) -> str:
     return ".".join(parts)
 
 
+def _package_of(path: Path) -> str:
+    """The package (:func:`module_name`'s name) that the package's file ``path`` belongs to, against which its
+    relative imports resolve."""
+    name = module_name(path)
+    return name if path.name == "__init__.py" else name.rpartition(".")[0]
+
+
 def _import_target(node: ast.ImportFrom, package: str) -> str:
     """The module (:func:`module_name`'s name) of a relative ``from ... import`` in a module of ``package``."""
     base = package.split(".") if package else []
@@ -349,8 +356,7 @@ def package_imports(*, in_functions: bool = True) -> dict:
     names = {module_name(p) for p in PACKAGE.rglob("*.py")}
     graph = {}
     for path in PACKAGE.rglob("*.py"):
-        name = module_name(path)
-        package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+        name, package = module_name(path), _package_of(path)
         tree = ast.parse(path.read_text())
         inside = set()
         if not in_functions:
@@ -424,9 +430,21 @@ def apply_mutant(mutant: Mutant, dest: Path) -> Path:
         importer = target / rel
         callers = _stale_importers(rel, mutant.path, stale)
         for cached in (importer.parent / "__pycache__").glob(f"{importer.stem}.*.nb[ci]"):
-            if callers is None or cached.name.split(".")[1].rsplit("-", 1)[0] in callers:
+            if callers is None or cached_kernel(cached.name) in callers:
                 cached.unlink()
     return Path(dest)
+
+
+def _cache_base(filename: str) -> str:
+    """A numba cache file's base, ``<module>.<kernel>-<line>.py<version>``: its index is ``<base>.nbi``, its data
+    ``<base>.<n>.nbc``."""
+    stem = filename[:-len(".nbi")]
+    return stem if filename.endswith(".nbi") else stem.rsplit(".", 1)[0]
+
+
+def cached_kernel(filename: str) -> str:
+    """The name of the kernel whose compiled code a numba cache file (index or data) of the package holds."""
+    return _cache_base(filename).split(".")[1].rsplit("-", 1)[0]
 
 
 def _stale_importers(importer: str, path: str, stale):
@@ -436,9 +454,7 @@ def _stale_importers(importer: str, path: str, stale):
     if stale is None:
         return None
     tree = ast.parse((PACKAGE / importer).read_text())
-    name = module_name(PACKAGE / importer)
-    package = name if importer.endswith("__init__.py") else name.rpartition(".")[0]
-    target = module_name(PACKAGE / path)
+    package, target = _package_of(PACKAGE / importer), module_name(PACKAGE / path)
     direct = [node for node in tree.body if isinstance(node, ast.ImportFrom) and node.level
               and _import_target(node, package) == target]
     if not direct:
@@ -526,7 +542,7 @@ def _keep_fresh_kernels(path: Path, original: bytes):
                     or _first_line(node) != _first_line(after[name])):
                 continue
             for index in cache.glob(f"{path.stem}.{name}-{_first_line(node)}.py*.nbi"):
-                base = index.name[:-len(".nbi")]
+                base = _cache_base(index.name)
                 overloads = IndexDataCacheFile(str(cache), base, stamps[0])._load_index()
                 if overloads:                                      # fresh for the file as it was
                     IndexDataCacheFile(str(cache), base, stamps[1])._save_index(overloads)
@@ -534,8 +550,7 @@ def _keep_fresh_kernels(path: Path, original: bytes):
     except Exception:                                              # any failure: every kernel compiles again
         kept, stale = set(), None
     for cached in cache.glob(f"{path.stem}.*.nb[ci]"):
-        stem = cached.name[:-len(".nbi")]                          # an index: base.nbi; data: base.N.nbc
-        if (stem if cached.suffix == ".nbi" else stem.rsplit(".", 1)[0]) not in kept:
+        if _cache_base(cached.name) not in kept:
             cached.unlink()
     return stale
 
