@@ -468,8 +468,7 @@ def bench_shape_space(sizes=(32, 64, 128), pairs=10, growth=(32, 64, 128, 256, 5
         second = 0
         for a, b in couples:                  # the values of the two sides' searches, lifts as the route builds them
             A, B = (matching.unit_lift(*_lift_parts(c)) for c in (a, b))
-            one = max(m.value for m in matching._one_way(A, B, True, True))
-            other = max(m.value for m in matching._one_way(B, A, True, True))
+            one, other = (max(m.value for m in side) for side in matching._both_ways(A, B, True, True))
             second += other > one * (1 + 1e-12)
         seeds = matching.SEEDS
         try:

@@ -29,6 +29,18 @@ def open_polygon(rng, n):
     return np.stack([t, 0.3 * np.sin(2 * t + rng.normal()) + 0.1 * rng.normal(size=n)], 1)
 
 
+def _screened(A, B, r, bins, turns, band, parts):
+    """The screening's ``(values, paths)`` for every start, from its ``parts`` shares (each filling its own starts)."""
+    M = r * len(B)
+    values, paths = np.full(M, np.nan), np.full((M, len(A) + 1), -1)
+    for part in range(parts):
+        share_values, share_paths, low, high = cm.screen_runs(A, B, r, bins, turns, band, part, parts)
+        assert np.all(np.isnan(values[low:high]))                    # the shares do not overlap
+        values[low:high], paths[low:high] = share_values[low:high], share_paths[low:high]
+    assert not np.any(np.isnan(values))                               # and they fill every start
+    return values, paths
+
+
 QUOTIENTS = [dict(), dict(modulo_rotations=True), dict(modulo_scaling=True),
              dict(modulo_rotations=True, modulo_scaling=True)]
 
@@ -184,25 +196,29 @@ def test_the_compiled_kernels_are_their_references(rng):
         full = mt._grid_search(C, 5, r)
         assert cm.column_value(C, full) == pytest.approx(plain[5], rel=1e-13)
         turn = np.array([complex(np.cos(angle), np.sin(angle))])
-        # one bin: Maes' divide and conquer between the first path and its shift by a turn
-        values, paths = cm.screen_runs(A, B, r, np.zeros(M, np.int64), turn, 0)
-        assert values == pytest.approx(plain, rel=1e-13)
-        assert [cm.column_value(C, p / r) for p in paths] == pytest.approx(values, rel=1e-13)
-        # five runs of two bins at one weight: each first path within the band round the run before's (shifted by
-        # the starts' difference), the rest between the first paths of two runs
-        bins = np.arange(M) * 5 // M % 2
-        values, paths = cm.screen_runs(A, B, r, bins, np.repeat(turn, 2), M)     # the band the whole rectangle
-        assert values == pytest.approx(plain, rel=1e-13)
-        assert [cm.column_value(C, p / r) for p in paths] == pytest.approx(values, rel=1e-13)
-        # a band of one edge (a heuristic: values may fall short): genuine paths, none above the plain programme,
-        # the first run's first path the best, each later one within the band round the run before's, shifted
-        values, paths = cm.screen_runs(A, B, r, bins, np.repeat(turn, 2), r)
-        assert [cm.column_value(C, p / r) for p in paths] == pytest.approx(values, rel=1e-13)
-        assert np.all(values <= plain * (1 + 1e-13))
-        assert values[0] == pytest.approx(plain[0], rel=1e-13)
-        runs = np.flatnonzero(np.diff(bins, prepend=-1))
-        for before, first in zip(runs[:-1], runs[1:]):
-            assert np.abs(paths[first, 1:-1] - paths[before, 1:-1] - (first - before)).max() <= r
+        for parts in (1, 2):
+            # one bin: Maes' divide and conquer between the first path and its shift by a turn (one share)
+            values, paths = _screened(A, B, r, np.zeros(M, np.int64), turn, 0, parts)
+            assert values == pytest.approx(plain, rel=1e-13)
+            assert [cm.column_value(C, p / r) for p in paths] == pytest.approx(values, rel=1e-13)
+            # five runs of two bins at one weight: each first path within the band round the run before's (shifted
+            # by the starts' difference), the rest between the first paths of two runs
+            bins = np.arange(M) * 5 // M % 2
+            values, paths = _screened(A, B, r, bins, np.repeat(turn, 2), M, parts)   # the band the whole rectangle
+            assert values == pytest.approx(plain, rel=1e-13)
+            assert [cm.column_value(C, p / r) for p in paths] == pytest.approx(values, rel=1e-13)
+            # a band of one edge (a heuristic: values may fall short): genuine paths, none above the plain programme,
+            # each share's first run's first path the best, each later one within the band round the run before's,
+            # shifted
+            values, paths = _screened(A, B, r, bins, np.repeat(turn, 2), r, parts)
+            assert [cm.column_value(C, p / r) for p in paths] == pytest.approx(values, rel=1e-13)
+            assert np.all(values <= plain * (1 + 1e-13))
+            runs = np.flatnonzero(np.diff(bins, prepend=-1))
+            shares = runs[[len(runs) * part // parts for part in range(parts)]]
+            assert values[shares] == pytest.approx(plain[shares], rel=1e-13)
+            for before, first in zip(runs[:-1], runs[1:]):
+                if first not in shares:
+                    assert np.abs(paths[first, 1:-1] - paths[before, 1:-1] - (first - before)).max() <= r
     # the best angles of the straight paths from every start (the screening's bins) against path_value, also with
     # as many edges on both sides (the path then runs through corners)
     for first, second in ((A, B), (B, B[::-1].conj())):
@@ -240,6 +256,68 @@ def test_the_ascent_is_the_plain_ascent(rng, closed):
                 done = cm.polish_columns(C, fast, closed, sweeps, tol, omega, extrapolate)
                 assert done == ref.plain_polish(C, plain, closed, sweeps, tol, omega, extrapolate)
                 np.testing.assert_array_equal(fast, plain)
+
+
+@pytest.mark.parametrize("closed", [True, False])
+def test_the_compiled_follow_is_its_steps_in_python(rng, closed, monkeypatch):
+    """follow (steps 3 and 4 in one compiled call) against follow_steps (each step a Python call): the same matching,
+    bitwise, with rotations and without, from grid starts and angles at random, with the default rounds and with more
+    (the loops' stopping rules: a value that stops rising, an angle that stops moving)."""
+    for grid_rounds, rounds in ((mt.GRID_ROUNDS, mt.ROUNDS), (3, 5)):
+        monkeypatch.setattr(mt, "GRID_ROUNDS", grid_rounds)
+        monkeypatch.setattr(mt, "ROUNDS", rounds)
+        for k1, k2 in ((7, 9), (16, 16), (23, 14)):
+            A = ref.lifts_of(closed_polygon(rng, k1) if closed else open_polygon(rng, k1 + 1), closed)
+            B = ref.lifts_of(closed_polygon(rng, k2) if closed else open_polygon(rng, k2 + 1), closed)
+            for rotations in (True, False):
+                start = int(rng.integers(0, mt.grid_points(k1, k2) * k2)) if closed else 0
+                angle = rng.uniform(0, np.pi) if rotations else 0.0
+                x, y, value, found = ref.follow_steps(A, B, start, angle, closed, rotations)
+                m = mt._follow(A, B, start, angle, closed, rotations)
+                np.testing.assert_array_equal(m.x, x)
+                np.testing.assert_array_equal(m.y, y)
+                assert (m.value, m.angle) == (value, found)
+
+
+def test_the_kept_starts_are_polished_as_the_ascent_polishes_them(rng):
+    """polish_starts against polish_columns and crossings_matching called one start at a time: the same values,
+    angles and first crossings, bitwise, and where each matching meets the second polygon's vertex 0 (by
+    path_pieces, another computation of where the path crosses the line)."""
+    A, B = ref.lifts_of(closed_polygon(rng, 13), True), ref.lifts_of(closed_polygon(rng, 11), True)
+    r, k2 = 2, 11
+    angles = np.array([0.3, 0.3, 1.9, 2.5])
+    paths = np.array([mt._grid_search(mt._weights(A, B, a)[1], s, r) * r for a, s in zip(angles, (0, 7, 12, 21))],
+                     np.int64)
+    values, found, first_y, turn_x = cm.polish_starts(A, B, paths, angles, r, True, 8)
+    for k in range(len(angles)):
+        W, C = mt._weights(A, B, angles[k])
+        y = paths[k] / r
+        cm.polish_columns(C, y, True, 8, 1e-13, 1.8, 0)
+        x_, y_, value, angle = cm.crossings_matching(A, B, W, y, True)
+        assert (values[k], found[k], first_y[k]) == (value, angle, y_[0])
+        # the pieces' ends on the line y = k2 (the next turn above the start): the crossing of vertex 0
+        xe, ye, _, _ = cm.path_pieces(x_, y_, len(A), k2, 1e-10)
+        turn = k2 * np.ceil(y_[0] / k2)
+        on_line = np.flatnonzero(np.isclose(ye, turn, atol=1e-9))
+        assert turn_x[k] == pytest.approx(xe[on_line[0]], abs=1e-9) or y_[0] == turn == 0.0
+
+
+@pytest.mark.parametrize("n", [40, 160])
+def test_both_sides_start_from_the_same_polished_path(n):
+    """A smooth curve against itself relabelled by s vertices (the second's vertex j the first's j + s) and turned by
+    2 alpha (n = 160: the screening on coarse polygons): the best path runs from (0, n - s) to where it meets the
+    second polygon's vertex 0, x = s on the first, so the first side starts at n - s with the angle -alpha and the
+    other side, matching the second polygon to the first, at s with alpha (a start read at the wrong turn, or on the
+    coarse polygon's vertices, lands elsewhere)."""
+    t = 2 * np.pi * np.arange(n) / n
+    c = np.stack([np.cos(t) + 0.3 * np.cos(2 * t), 0.6 * np.sin(t) + 0.1 * np.sin(3 * t)], 1)
+    s, turned = 11 * n // 40, 0.7
+    R = np.array([[np.cos(turned), -np.sin(turned)], [np.sin(turned), np.cos(turned)]])
+    A, B = ref.lifts_of(c, True), ref.lifts_of(np.roll(c, -s, axis=0) @ R.T, True)
+    one, other = mt._starts(A, B, True)
+    (y0, angle), (x0, back) = one[0], other[0]
+    assert y0 == pytest.approx(n - s, abs=0.05) and x0 == pytest.approx(s, abs=0.05)
+    assert (angle + turned / 2) % np.pi == pytest.approx(0, abs=1e-2) and back == -angle
 
 
 def test_the_geometric_jumps_speed_up_the_slow_ascent():
@@ -349,9 +427,9 @@ def test_a_matrix_of_outlines_with_different_numbers_of_points(rng):
 
 
 def _slope_of_the_sum(Y, r, cells, tangents, seed):
-    """Half the sum of squared shape-space distances (every quotient) from the polygon of the frame ``Y`` (radius
-    ``r``) to ``cells``: its central difference along a random horizontal direction at ``Y``, and the slope that the
-    logarithms ``tangents`` (``(m, k, 2)``) predict, ``-<sum of logs, V>_G`` (G = 2 |dY|^2 on frames)."""
+    """Half the squared shape-space distance (every quotient) from the polygon of the frame ``Y`` (radius ``r``) to each
+    of ``cells``: its central difference along a random horizontal direction at ``Y``, and the slope that the
+    logarithms ``tangents`` (``(m, k, 2)``) predict, ``-<log, V>_G`` (G = 2 |dY|^2 on frames); ``(m,)`` each."""
     from curvelib import statistics as st
     from curvelib.planar.stiefel import stiefel_exp
 
@@ -361,12 +439,12 @@ def _slope_of_the_sum(Y, r, cells, tangents, seed):
     turn = Y @ np.array([[0.0, -1.0], [1.0, 0.0]])
     V -= turn * np.sum(turn * V) / np.sum(turn * turn)                # horizontal: no rotation
 
-    def half_sum(frame):
-        return 0.5 * sum(cl.distance(st.polygon_of_frame(frame, r), c, **options) ** 2 for c in cells)
+    def halves(frame):
+        return np.array([0.5 * cl.distance(st.polygon_of_frame(frame, r), c, **options) ** 2 for c in cells])
 
     eps = 1e-4
-    central = (half_sum(stiefel_exp(Y, eps * V)([1.0])[0]) - half_sum(stiefel_exp(Y, -eps * V)([1.0])[0])) / (2 * eps)
-    return central, -2 * np.sum(tangents * V)
+    central = (halves(stiefel_exp(Y, eps * V)([1.0])[0]) - halves(stiefel_exp(Y, -eps * V)([1.0])[0])) / (2 * eps)
+    return central, -2 * np.einsum("mki,ki->m", tangents, V)
 
 
 def test_the_mean_modulo_reparametrization_descends_along_its_gradient():
@@ -383,7 +461,7 @@ def test_the_mean_modulo_reparametrization_descends_along_its_gradient():
     start = st.frechet_mean(cells, modulo_reparametrization=True, max_iter=3)
     Y, r = start.frame, start.radius
     central, predicted = _slope_of_the_sum(Y, r, cells, start.tangents, seed=0)
-    assert central == pytest.approx(predicted, rel=0.02), (central, predicted)
+    assert central.sum() == pytest.approx(predicted.sum(), rel=0.02), (central, predicted)
     # the mean, at a loose tolerance (its vertices keep sliding slowly along it: the sum falls by 1e-5 per step)
     mean = st.frechet_mean(cells, modulo_reparametrization=True, tol=2e-3, max_iter=60)
     assert mean.status == "converged" and len(mean.mean) in [len(c) for c in cells]     # the medoid's
@@ -403,9 +481,11 @@ def test_the_mean_modulo_reparametrization_descends_along_its_gradient():
 def test_the_mean_gradient_carries_the_sign_of_each_row_of_the_frame():
     """Modulo reparametrization the refined frame is a principal lift, the mean's frame need not be (the iteration
     moves it): at the mean's frame with rows negated (the same polygon, its edges the rows squared) the projected
-    gradient is the one at the frame with those rows negated, and it predicts central differences of the sum of
-    squared distances there (the projection without the rows' signs gives the same gradient at both frames, which
-    made the Karcher iteration climb after a few steps)."""
+    gradient is the one at the frame with those rows negated, and it predicts central differences of each squared
+    distance there (the projection without the rows' signs gives the same gradient at both frames, which made the
+    Karcher iteration climb after a few steps).  Each shape's slope, not their sum: the three nearly cancel here
+    (0.118, -0.340 and 0.197 against a sum of -0.025), so an error of 0.5% in the third (seen: the prediction from its
+    registration against the central difference) is 4% of the sum."""
     from curvelib import statistics as st
     from curvelib._routes import parse_options
 
@@ -423,7 +503,7 @@ def test_the_mean_gradient_carries_the_sign_of_each_row_of_the_frame():
     (at_flipped, _, _, _), _ = st._registered_logs(geometry, flip * Y, r, polygons, parsed, "sweep", None)
     np.testing.assert_allclose(at_flipped, flip * at_Y, atol=1e-12)
     central, predicted = _slope_of_the_sum(flip * Y, r, cells, at_flipped, seed=1)
-    assert central == pytest.approx(predicted, rel=0.02), (central, predicted)
+    assert central == pytest.approx(predicted, rel=0.02), (central, predicted)          # each shape's slope
 
 
 def test_an_iteration_whose_steps_all_raise_the_sum_stalls_at_the_last_mean(monkeypatch):
@@ -462,7 +542,7 @@ def test_a_hinted_matching_is_measured_beside_the_search(monkeypatch):
     from curvelib.planar.shape_space import reparametrization_route
 
     outlines, _, _ = cl.datasets.load_cells()
-    c1, c2 = cl.resample(outlines[579], 48), cl.resample(outlines[10], 48)
+    c1, c2 = cl.resample(outlines[385], 48), cl.resample(outlines[534], 48)
     options = parse_options(48, 2, closed=True, modulo_rotations=True, modulo_scaling=True,
                             modulo_reparametrization=True)
     pair = pair_of(c1, c2, True, same_shape=False)

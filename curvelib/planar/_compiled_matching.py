@@ -25,7 +25,8 @@ import numpy as np
 from .._compiled import _argsort
 
 __all__ = ["cell_weights", "path_pieces", "best_angle", "path_value", "straight_angles", "column_sums", "column_value",
-           "band_columns", "band_path", "screen_runs", "polish_columns", "column_path", "crossings_matching"]
+           "band_columns", "band_path", "screen_runs", "polish_columns", "column_path", "crossings_matching", "follow",
+           "polish_starts"]
 
 _jit = numba.njit(cache=True, error_model="numpy", nogil=True)
 
@@ -413,17 +414,21 @@ def _divide_starts(C, r, Qg, filled, below, above, M, paths, values, lo, hi, E, 
 
 
 @_jit
-def screen_runs(A, B, r, bins, rotations, band):
-    r"""Every start's best grid path (:func:`band_columns`, ``r`` points per edge, closed curves) for unit lifts ``A``
-    (``(k1,)``) and ``B`` (``(k2,)``): ``(values, paths)``, ``(r k2,)`` and ``(r k2, k1 + 1)``, the path from start
-    ``s / r`` to ``s / r + k2`` as its crossings (grid indices).  The starts ``0 <= s < r k2`` fall into runs of one bin
-    ``bins[s]`` (``(r k2,)``), each run screened at the weights of its bin's rotation ``rotations[bins[s]]``
-    (:func:`cell_weights`, computed once per bin, as are the grid values of their columns):
+def screen_runs(A, B, r, bins, rotations, band, part, parts):
+    r"""The best grid paths (:func:`band_columns`, ``r`` points per edge, closed curves) for unit lifts ``A``
+    (``(k1,)``) and ``B`` (``(k2,)``) from the starts of share ``part`` of ``parts`` (1 or 2) of the runs: ``(values,
+    paths, low, high)``, ``(r k2,)`` and ``(r k2, k1 + 1)``, filled for the starts ``low <= s < high``, the path from
+    start ``s / r`` to ``s / r + k2`` as its crossings (grid indices).  The starts ``0 <= s < r k2`` fall into runs of one
+    bin ``bins[s]`` (``(r k2,)``), each run screened at the weights of its bin's rotation ``rotations[bins[s]]``
+    (:func:`cell_weights`, computed once per bin, as are the grid values of their columns).  With two shares the
+    first holds the first half of the runs, the second the rest, each screened alone (the shares of one screening in
+    two threads, with the same numbers as one after the other):
 
-    1. each run's first path, by one programme: the first run's in the whole rectangle, each later one's within
-       ``band`` grid points of the run before's first path, shifted by the starts' difference;
-    2. the rest of each run by :func:`_divide_starts` between its first path and the next run's (the last run: the
-       first run's, a turn on).
+    1. each run's first path, by one programme: the share's first run's in the whole rectangle, each later one's
+       within ``band`` grid points of the run before's first path, shifted by the starts' difference, and so the
+       first path of the run after the share's last one (the second share's first run, or the first run a turn on,
+       whose path the first share also gives, shifted by a turn, when it is the only one);
+    2. the rest of each run by :func:`_divide_starts` between its first path and the next run's.
 
     With one bin (one weight) every value is that of the plain programme from its start (Maes' divide and conquer
     between the first path and its shift by a turn).  With several, the band and the bounds from the next run's
@@ -438,8 +443,11 @@ def screen_runs(A, B, r, bins, rotations, band):
             runs[count] = s
             count += 1
     runs[count] = M
-    values = np.empty(M)
-    paths = np.empty((M + 1, k1 + 1), np.int64)                   # and the first path shifted by a turn
+    values = np.full(M, -np.inf)
+    paths = np.zeros((M + 1, k1 + 1), np.int64)                   # and the first run's first path, a turn on
+    own_first, own_last = count * part // parts, count * (part + 1) // parts
+    if own_first == own_last:
+        return values, paths[:M], 0, 0
     W = np.empty((k1, k2))
     C = np.empty((rotations.shape[0], k1, k2 + 1))
     Qg, filled = _grid_values(rotations.shape[0], k1, 2 * M + 1)
@@ -449,30 +457,38 @@ def screen_runs(A, B, r, bins, rotations, band):
     work, band_stack = np.empty(2 * M + 1), np.empty((4 * M + 10, 4), np.int64)
     lo = np.empty(k1 + 1, np.int64)
     hi = np.empty(k1 + 1, np.int64)
-    for k in range(count):
-        first = runs[k]
+    for k in range(own_first, own_last + 1):
+        if k == count and own_first == 0:                         # one share: its own first path, a turn on
+            paths[M] = paths[0] + M
+            break
+        first = runs[k] % M
         b = bins[first]
         if not done[b]:
             cell_weights(A, B, rotations[b], W)
             column_sums(W, C[b])
             done[b] = True
         for i in range(k1 + 1):
-            if k == 0:
+            if k == own_first:
                 lo[i], hi[i] = first, first + M
             else:
                 centre = paths[runs[k - 1], i] + first - runs[k - 1]
                 lo[i] = min(max(centre - band, first), first + M)
                 hi[i] = max(min(centre + band, first + M), first)
         lo[0], hi[0], lo[k1], hi[k1] = first, first, first + M, first + M
-        values[first] = _band_programme(C[b], r, Qg[b], filled[b], lo, hi, E, P, work, band_stack)
-        paths[first] = band_path(P, lo, r)
-    paths[M] = paths[0] + M
+        value = _band_programme(C[b], r, Qg[b], filled[b], lo, hi, E, P, work, band_stack)
+        path = band_path(P, lo, r)
+        if k == count:                                            # the first run's first path, a turn on
+            paths[M] = path + M
+        else:
+            paths[runs[k]] = path
+            if k < own_last:
+                values[runs[k]] = value
     stack = np.empty((M + 2, 2), np.int64)
-    for k in range(count):
+    for k in range(own_first, own_last):
         b = bins[runs[k]]
         _divide_starts(C[b], r, Qg[b], filled[b], runs[k], runs[k + 1], M, paths, values, lo, hi, E, P, work,
                        band_stack, stack)
-    return values, paths[:M]
+    return values, paths[:M], runs[own_first], runs[own_last]
 
 
 @_jit
@@ -719,3 +735,83 @@ def crossings_matching(A, B, W, y, rotations):
     value, angle = path_value(A, B, x, yy, rotations)
     return x, yy, value, angle
 
+
+
+@_jit
+def _weights_at(A, B, angle, W, C):
+    """The cell weights ``W`` at ``angle`` (:func:`cell_weights`) and their column sums ``C`` (:func:`column_sums`)."""
+    cell_weights(A, B, complex(math.cos(angle), math.sin(angle)), W)
+    column_sums(W, C)
+
+
+@_jit
+def follow(A, B, start, angle, closed, rotations, r, grid_rounds, rounds, sweeps, tol, extrapolate):
+    r"""Steps 3 and 4 of :mod:`curvelib.planar.matching` from the grid start ``start`` (``y = start / r``; 0 for open
+    curves) at ``angle``: the best matching met, ``(x, y, value, angle)`` as :func:`crossings_matching` gives it.
+
+    Up to ``grid_rounds`` times: the best grid path (:func:`band_columns` on the whole rectangle, ``r`` points per
+    edge) at the angle, then up to ``rounds`` times the ascent (:func:`polish_columns`, ``sweeps``, ``tol``,
+    ``extrapolate``; over-relaxed by :math:`\omega = \min(\max(2 - 12/k_1, 1.5), 1.95)`, each round from the last
+    one's crossings) and the best angle of its path (``rotations``), each repeated at the angle found while the value
+    rises by more than a share ``1e-13`` and the angle moves by more than ``1e-12`` (once without rotations).  One
+    compiled call, so that the two sides' searches run at once in two threads (the Python of the same steps holds
+    the GIL between its calls: :func:`curvelib.verification.matching_reference.follow_steps`, the same numbers)."""
+    k1, k2 = A.shape[0], B.shape[0]
+    W = np.empty((k1, k2))
+    C = np.empty((k1, k2 + 1))
+    omega = min(max(2.0 - 12.0 / k1, 1.5), 1.95)
+    end = start + r * k2
+    lo = np.full(k1 + 1, start, np.int64)
+    hi = np.full(k1 + 1, end, np.int64)
+    lo[k1], hi[0] = end, start
+    E = np.empty((k1 + 1, end + 1))
+    P = np.empty((k1 + 1, end + 1), np.int64)
+    best_x, best_y, best_value, best_angle = np.empty(0), np.empty(0), -np.inf, angle
+    grid_angle = angle
+    for grid_round in range(grid_rounds):
+        _weights_at(A, B, grid_angle, W, C)
+        band_columns(C, r, lo, hi, E, P)
+        y = band_path(P, lo, r) / r
+        ascent_x, ascent_y, ascent_value, ascent_angle = np.empty(0), np.empty(0), -np.inf, grid_angle
+        at = grid_angle
+        for ascent_round in range(rounds):
+            if ascent_round:
+                _weights_at(A, B, at, W, C)
+            polish_columns(C, y, closed, sweeps, tol, omega, extrapolate)
+            x_, y_, value, found_angle = crossings_matching(A, B, W, y, rotations)
+            if ascent_round and value <= ascent_value * (1 + 1e-13):
+                break
+            ascent_x, ascent_y, ascent_value, ascent_angle = x_, y_, value, found_angle
+            if not rotations or abs(found_angle - at) < 1e-12:
+                break
+            at = found_angle
+        if grid_round and ascent_value <= best_value * (1 + 1e-13):
+            break
+        best_x, best_y, best_value, best_angle = ascent_x, ascent_y, ascent_value, ascent_angle
+        if not rotations or abs(ascent_angle - grid_angle) < 1e-12:
+            break
+        grid_angle = ascent_angle
+    return best_x, best_y, best_value, best_angle
+
+
+@_jit
+def polish_starts(A, B, paths, angles, r, rotations, sweeps):
+    r"""Step 2 of :mod:`curvelib.planar.matching` (closed curves): each screened grid path ``paths[k]`` (``(K, k1 + 1)``,
+    grid indices of ``r`` points per edge) polished by ``sweeps`` sweeps of :func:`polish_columns` (over-relaxed by 1.8,
+    no jumps) at the weights of ``angles[k]`` (``(K,)``), and its matching (:func:`crossings_matching`): ``(values,
+    found_angles, first_y, turn_x)``, each ``(K,)``: the matching's value and best angle, where it starts on the
+    second polygon (``y[0]``), and where it meets the next turn of the second polygon's edge coordinate (its vertex 0,
+    ``y = k2 ceil(y[0] / k2)``) on the first polygon (the other side's start of the same path)."""
+    count, k2 = paths.shape[0], B.shape[0]
+    values, found_angles, first_y, turn_x = np.empty(count), np.empty(count), np.empty(count), np.empty(count)
+    W = np.empty((A.shape[0], k2))
+    C = np.empty((A.shape[0], k2 + 1))
+    for k in range(count):
+        if k == 0 or angles[k] != angles[k - 1]:
+            _weights_at(A, B, angles[k], W, C)
+        y = paths[k] / r
+        polish_columns(C, y, True, sweeps, 1e-13, 1.8, 0)
+        x_, y_, value, angle = crossings_matching(A, B, W, y, rotations)
+        values[k], found_angles[k], first_y[k] = value, angle, y_[0]
+        turn_x[k] = np.interp(k2 * math.ceil(y_[0] / k2), y_, x_)
+    return values, found_angles, first_y, turn_x

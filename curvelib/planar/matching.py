@@ -38,7 +38,8 @@ starts need not cross, and the best choice on one line moves up with the point o
    rotations the starts are split into runs by the best angle of the straight path from them (it turns once through
    :math:`[0, \pi)` as the start goes round), each run screened at the middle of its bin
    (:data:`SCREEN_ANGLES` bins): its first path by one programme near the first path of the run before
-   (:data:`SCREEN_BAND`), the rest of the run between its first path and the next run's;
+   (:data:`SCREEN_BAND`), the rest of the run between its first path and the next run's; the runs in two shares,
+   each from one programme on the whole rectangle, the two at once in two threads (:data:`THREADS`);
 2. the best :data:`SCREEN_KEEP` distinct starts polished by a short step 4 (:data:`SCREEN_SWEEPS` sweeps) and the best
    :data:`SEEDS` of them followed;
 3. dynamic programming over the ``y_i`` on a grid of :func:`grid_points` points per edge of the second polygon;
@@ -47,10 +48,12 @@ starts need not cross, and the best choice on one line moves up with the point o
    jump along the last two steps, to their geometric limit or, if they do not shrink, by doubling steps, kept if it
    raises :math:`F`), alternating with the best angle of the path (exact,
    :func:`curvelib.planar._compiled_matching.best_angle`) until neither improves; steps 3 and 4 again at the angle
-   found (:data:`GRID_ROUNDS` in all);
-5. all of it from the other side as well (the second polygon matched to the first, the path read backwards): the
-   two searches put their grids on different polygons and find different paths (how often the second side finds
-   the better one: ``make bench``); the two at once, in two threads (:data:`THREADS`).
+   found (:data:`GRID_ROUNDS` in all; steps 3 and 4 in one compiled call,
+   :func:`curvelib.planar._compiled_matching.follow`);
+5. steps 3 and 4 from the other side as well (the second polygon matched to the first, the path read backwards),
+   from the same polished paths where they meet the second polygon's vertex 0: the two searches put their grids on
+   different polygons and find different paths (how often the second side finds the better one: ``make bench``);
+   the two at once, in two threads (one screening serves both sides).
 
 The grid of step 3 loses a fixed share of :math:`1 - F` however fine the polygons (its crossings are off the best
 ones by a share of an edge); step 4 removes that loss, so two samplings of one curve come out at a distance that
@@ -79,9 +82,9 @@ from ._compiled_matching import (
     band_path,
     cell_weights,
     column_sums,
-    crossings_matching,
+    follow,
     path_pieces,
-    polish_columns,
+    polish_starts,
     screen_runs,
     straight_angles,
 )
@@ -103,11 +106,11 @@ COARSE_EDGES = 128
 #: Points per edge in the screening of the starts.
 SCREEN_POINTS = 2
 #: Runs of starts by the angle of their straight path (rotations), the number of the angles' bins in ``[0, pi)``.
-SCREEN_ANGLES = 16
+SCREEN_ANGLES = 24
 #: The first path of a run is sought within this share of a turn of the last path of the run before.
 SCREEN_BAND = 0.125
 #: Starts kept from the screening and polished before the best :data:`SEEDS` are chosen.
-SCREEN_KEEP = 6
+SCREEN_KEEP = 10
 #: Sweeps of the ascent on each kept start.
 SCREEN_SWEEPS = 8
 #: Sweeps of the coordinate ascent, at most.
@@ -116,8 +119,9 @@ SWEEPS = 20000
 EXTRAPOLATE = 4
 #: The ascent stops when a sweep raises the value by at most this share of it.
 POLISH_TOL = 1e-10
-#: Threads of the search, 1 or 2.  With 2 the two sides' searches (step 5) run at once, the second in a helper thread
-#: (the compiled loops release the GIL; the same numbers as one after the other), with 1 one after the other.  The
+#: Threads of the search, 1 or 2.  With 2 the screening's two shares (step 1) and then the two sides' searches (step 5)
+#: run at once, the second of each in a helper thread (the compiled loops release the GIL; the same numbers as one
+#: after the other), with 1 one after the other.  The
 #: default is 2 where this process may run on more than one core; :func:`search_threads` overrides it in one thread.
 THREADS = 2 if (len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1) > 1 else 1
 
@@ -183,57 +187,12 @@ def _grid_search(C, start, r):
     return band_path(P, lo, r) / r
 
 
-def _matching(A, B, W, y, rotations) -> Matching:
-    """The :class:`Matching` of the crossings ``y`` at the weights ``W``, its value at its best angle (``rotations``;
-    :func:`curvelib.planar._compiled_matching.crossings_matching`)."""
-    x, yy, value, angle = crossings_matching(A, B, W, y, rotations)
-    return Matching(x=x, y=yy, angle=float(angle), value=float(value))
-
-
-def _polish(C, y, closed):
-    """The coordinate ascent of step 4 (:func:`curvelib.planar._compiled_matching.polish_columns`) on a copy of ``y``,
-    over-relaxed (the chain of crossings converges in about ``k1`` sweeps instead of ``k1^2``) until that overshoots,
-    then plain, with a geometric jump every :data:`EXTRAPOLATE` sweeps."""
-    y = y.copy()
-    polish_columns(C, y, closed, SWEEPS, POLISH_TOL, min(max(2 - 12 / len(C), 1.5), 1.95), EXTRAPOLATE)
-    return y
-
-
-def _alternate(step, angle, rotations, rounds) -> Matching:
-    """``step(angle) -> Matching`` (or None) repeated at the angle its matching found, while the value rises and the
-    angle moves (``rotations``; once without): the best matching met."""
-    best = None
-    for _ in range(rounds):
-        found = step(angle)
-        if found is None or best is not None and found.value <= best.value * (1 + 1e-13):
-            break
-        best = found
-        if not rotations or abs(found.angle - angle) < 1e-12:
-            break
-        angle = found.angle
-    return best
-
-
-def _ascend(A, B, y, angle, closed, rotations) -> Matching:
-    """Step 4 of the module docstring from the crossings ``y`` at ``angle``: the best :class:`Matching` met."""
-    crossings = [y]
-
-    def step(angle):
-        W, C = _weights(A, B, angle)
-        crossings[0] = _polish(C, crossings[0], closed)          # each round from the last one's crossings
-        return _matching(A, B, W, crossings[0], rotations)
-
-    return _alternate(step, angle, rotations, ROUNDS)
-
-
 def _follow(A, B, start, angle, closed, rotations) -> Matching:
-    """Steps 3 and 4 of the module docstring from ``y = start / r``, alternating with the angle: the best matching."""
-    r = grid_points(len(A), len(B))
-
-    def step(angle):
-        return _ascend(A, B, _grid_search(_weights(A, B, angle)[1], start, r), angle, closed, rotations)
-
-    return _alternate(step, angle, rotations, GRID_ROUNDS)
+    """Steps 3 and 4 of the module docstring from ``y = start / r``, alternating with the angle: the best matching
+    (:func:`curvelib.planar._compiled_matching.follow`, one compiled call)."""
+    x, y, value, found = follow(A, B, start, angle, closed, rotations, grid_points(len(A), len(B)), GRID_ROUNDS,
+                                ROUNDS, SWEEPS, POLISH_TOL, EXTRAPOLATE)
+    return Matching(x=x, y=y, angle=float(found), value=float(value))
 
 
 def _coarse(A, edges):
@@ -248,12 +207,15 @@ def _coarse(A, edges):
 
 
 def _starts(A, B, rotations):
-    """Steps 1 and 2 of the module docstring: the best :data:`SEEDS` starts on the second polygon (closed curves), each
-    as an edge coordinate of the second polygon with its angle, from the screening on the coarse polygons."""
-    Ac, _ = _coarse(A, COARSE_EDGES)
+    """Steps 1 and 2 of the module docstring (closed curves): the best :data:`SEEDS` starts, each for both sides, from
+    the screening on the coarse polygons: ``(one, other)``, lists of ``(y0, angle)``, ``y0`` an edge coordinate of the
+    second polygon (the first side's start, matching ``A`` to ``B``) and, for the other side (``B`` to ``A``), of the
+    first polygon where the same polished path crosses the second's vertex 0, at the opposite angle."""
+    Ac, cut = _coarse(A, COARSE_EDGES)
     Bc, vertices = _coarse(B, COARSE_EDGES)
     r = SCREEN_POINTS
     ends = np.append(vertices, len(B)).astype(float)
+    ends_a = np.append(cut, len(A)).astype(float)
     M = r * len(Bc)
     if rotations:
         # the best angle of the straight path from each start turns once through [0, pi) as the start goes round (by
@@ -264,30 +226,23 @@ def _starts(A, B, rotations):
         angles = (np.arange(SCREEN_ANGLES) + 0.5) * (np.pi / SCREEN_ANGLES)    # each bin screened at its middle
     else:
         bins, angles = np.zeros(M, np.int64), np.zeros(1)
-    weights = {}                                                 # the weights at each kept start's angle, once
-
-    def at_angle(angle):
-        if angle not in weights:
-            weights[angle] = _weights(Ac, Bc, angle)
-        return weights[angle]
-
-    # the runs of starts of one bin, each at its bin's angle, in one compiled pass
-    values, paths = screen_runs(Ac, Bc, r, bins, np.array([complex(np.cos(a), np.sin(a)) for a in angles]),
-                                int(SCREEN_BAND * M))
+    # the runs of starts of one bin, each at its bin's angle, in two compiled passes over two shares of the runs
+    turns = np.array([complex(np.cos(a), np.sin(a)) for a in angles])
+    values, paths = np.empty(M), np.empty((M, len(Ac) + 1), np.int64)
+    for share_values, share_paths, low, high in _in_two(screen_runs, *[(Ac, Bc, r, bins, turns, int(SCREEN_BAND * M),
+                                                                         part, 2) for part in (0, 1)]):
+        values[low:high], paths[low:high] = share_values[low:high], share_paths[low:high]
     at = angles[bins]
-    where = np.arange(M) / r
-    kept = _distinct(where, len(Bc), values, SCREEN_KEEP)
-    # the kept starts polished (step 4, short) at their angle, then ranked again
-    polished = []
-    for k in kept:
-        W, C = at_angle(at[k])
-        y = paths[k] / r
-        polish_columns(C, y, True, SCREEN_SWEEPS, 1e-13, 1.8, 0)
-        polished.append(_matching(Ac, Bc, W, y, rotations))
+    kept = np.array(_distinct(np.arange(M) / r, len(Bc), values, SCREEN_KEEP), np.int64)
+    # the kept starts polished (step 4, short) at their angles, then ranked again
+    value, found, first_y, turn_x = polish_starts(Ac, Bc, paths[kept], at[kept], r, rotations, SCREEN_SWEEPS)
     # each start as a point of the fine polygon: its share of the coarse edge, on the fine vertices
-    where = np.array([np.interp(m.y[0] % len(Bc), np.arange(len(ends)), ends) for m in polished])
-    chosen = _distinct(where, len(B), np.array([m.value for m in polished]), SEEDS)
-    return [(float(where[k]), polished[k].angle) for k in chosen]
+    where = np.interp(first_y % len(Bc), np.arange(len(ends)), ends)
+    chosen = _distinct(where, len(B), value, SEEDS)
+    # the other side follows the same paths from where they meet the second polygon's vertex 0 on the first
+    other = np.interp(turn_x[chosen], np.arange(len(ends_a)), ends_a) % len(A)
+    return ([(float(where[k]), float(found[k])) for k in chosen],
+            [(float(x), -float(found[k])) for x, k in zip(other, chosen)])
 
 
 def _distinct(where, k2, values, count):
@@ -363,31 +318,36 @@ def _helper():
         return _helper_pool
 
 
-def _both_ways(A, B, closed, rotations):
-    """``(_one_way(A, B), _one_way(B, A))``: the second in the helper thread while this one runs the first, if
-    :func:`_helper` gives one."""
+def _in_two(task, first, second):
+    """``(task(*first), task(*second))``, the second in the helper thread while this one runs the first, if
+    :func:`_helper` gives one (the compiled loops release the GIL)."""
     helper = _helper()
     if helper is None:
-        return _one_way(A, B, closed, rotations), _one_way(B, A, closed, rotations)
-    other = helper.submit(_one_way, B, A, closed, rotations)
+        return task(*first), task(*second)
+    other = helper.submit(task, *second)
     try:
-        one = _one_way(A, B, closed, rotations)
+        one = task(*first)
     finally:
-        backwards = other.result()                                 # waited for also when the first side raised
-    return one, backwards
+        two = other.result()                                       # waited for also when the first raised
+    return one, two
 
 
-def _one_way(A, B, closed, rotations) -> list:
-    """The matchings found by the search from the first polygon's side (module docstring)."""
+def _both_ways(A, B, closed, rotations):
+    """``(_one_way(A, B, ...), _one_way(B, A, ...))`` from the starts of one screening (closed curves, :func:`_starts`),
+    the two at once (:func:`_in_two`)."""
+    one_starts, other_starts = _starts(A, B, rotations) if closed else (None, None)
+    return _in_two(_one_way, (A, B, closed, rotations, one_starts), (B, A, closed, rotations, other_starts))
+
+
+def _one_way(A, B, closed, rotations, starts) -> list:
+    """The matchings found by the search from the first polygon's side (module docstring), closed curves from
+    ``starts`` (``(y0, angle)``, ``y0`` an edge coordinate of the second polygon)."""
     k1, k2 = len(A), len(B)
     if not closed:
         angle = path_value(A, B, np.array([0.0, k1]), np.array([0.0, k2]), rotations)[1]
         return [_follow(A, B, 0, angle, False, rotations)]
     r = grid_points(k1, k2)
-    found = []
-    for y0, angle in _starts(A, B, rotations):
-        found.append(_follow(A, B, int(round(y0 * r)) % (k2 * r), angle, True, rotations))
-    return found
+    return [_follow(A, B, int(round(y0 * r)) % (k2 * r), angle, True, rotations) for y0, angle in starts]
 
 
 def _inverse(found: Matching) -> Matching:

@@ -10,6 +10,9 @@ r"""References for the matching of polygons (:mod:`curvelib.planar.matching`), c
 - :func:`plain_polish`: the coordinate ascent of :func:`curvelib.planar._compiled_matching.polish_columns` as first
   written, every crossing stepped in every sweep and the value summed afresh (the kernel skips settled crossings and
   sums the value inside the sweep: the same numbers);
+- :func:`follow_steps`: steps 3 and 4 of the search (:func:`curvelib.planar._compiled_matching.follow`) as Python
+  calls of the compiled steps, each round of the ascent and of the grid a call of its own (the kernel runs them in
+  one compiled call: the same numbers);
 - :func:`continuous_open_match`: open curves, a smooth monotone warp (a cumulative softmax of ``knots`` values)
   optimised by ``scipy.optimize.minimize`` from the identity, with the value of its polygon interpolant.
 
@@ -24,7 +27,7 @@ import numba
 import numpy as np
 
 __all__ = ["path_pieces_of", "path_inner_product", "brute_force_match", "continuous_open_match", "lifts_of",
-           "grid_columns_match", "plain_polish", "geometric_jump"]
+           "grid_columns_match", "plain_polish", "geometric_jump", "follow_steps"]
 
 _jit = numba.njit(cache=True)
 
@@ -286,3 +289,39 @@ def geometric_jump(C, y, before, before_last, closed, value):
             return best
         best = trial, reached
     return best
+
+
+def follow_steps(A, B, start, angle, closed, rotations):
+    """Steps 3 and 4 of :mod:`curvelib.planar.matching` from the grid start ``start`` at ``angle``, with its settings:
+    ``(x, y, value, angle)`` of the best matching met, each step a Python call (the grid's programme, the ascent,
+    the matching of its crossings), each repeated at the angle found while the value rises and the angle moves."""
+    from ..planar import matching as mt
+    from ..planar._compiled_matching import crossings_matching, polish_columns
+
+    def alternate(step, angle, rounds):
+        best = None
+        for _ in range(rounds):
+            found = step(angle)
+            if best is not None and found[2] <= best[2] * (1 + 1e-13):
+                break
+            best = found
+            if not rotations or abs(found[3] - angle) < 1e-12:
+                break
+            angle = found[3]
+        return best
+
+    def ascend(y, angle):
+        crossings = [y]
+
+        def step(angle):
+            W, C = mt._weights(A, B, angle)
+            crossings[0] = crossings[0].copy()
+            polish_columns(C, crossings[0], closed, mt.SWEEPS, mt.POLISH_TOL, min(max(2 - 12 / len(A), 1.5), 1.95),
+                           mt.EXTRAPOLATE)
+            return crossings_matching(A, B, W, crossings[0], rotations)
+
+        return alternate(step, angle, mt.ROUNDS)
+
+    r = mt.grid_points(len(A), len(B))
+    return alternate(lambda angle: ascend(mt._grid_search(mt._weights(A, B, angle)[1], start, r), angle), angle,
+                     mt.GRID_ROUNDS)

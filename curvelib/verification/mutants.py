@@ -228,9 +228,9 @@ MUTANTS = [
     Mutant("screen-run-band-unshifted", "the screening seeks a run's first path round the run before's first path "
            "as it is, not shifted by the starts between them", "planar/_compiled_matching.py",
            "centre = paths[runs[k - 1], i] + first - runs[k - 1]", "centre = paths[runs[k - 1], i]"),
-    Mutant("screen-last-run-unbounded-by-the-turn", "the screening's last run is divided between its first path "
-           "and the first run's as it is, not shifted by a turn", "planar/_compiled_matching.py",
-           "    paths[M] = paths[0] + M\n", "    paths[M] = paths[0]\n"),
+    Mutant("screen-last-run-unbounded-by-the-turn", "the screening's second share divides its last run between its "
+           "first path and the first run's path as it found it, not shifted by a turn", "planar/_compiled_matching.py",
+           "            paths[M] = path + M\n", "            paths[M] = path\n"),
     Mutant("straight-angle-fold-drops-sign", "the screening's straight-path angles fold a cell's argument by pi without "
            "turning its inner product round (the bins of the starts from wrong angles)", "planar/_compiled_matching.py",
            "                    delta -= math.pi\n                    z = -z\n", "                    delta -= math.pi\n"),
@@ -249,9 +249,9 @@ MUTANTS = [
     Mutant("grid-values-short-by-one", "the screening's shared grid values of a column stop one point short of the "
            "band (the programme reads a stale or unset value)", "planar/_compiled_matching.py",
            "    for b in range(filled[i, 1] + 1, hi_b + 1):", "    for b in range(filled[i, 1] + 1, hi_b):"),
-    Mutant("helper-searches-the-first-side-again", "with two threads the helper thread matches the first polygon to "
-           "the second, as this thread does, instead of the second to the first", "planar/matching.py",
-           "helper.submit(_one_way, B, A, closed, rotations)", "helper.submit(_one_way, A, B, closed, rotations)"),
+    Mutant("helper-searches-the-first-side-again", "the second side's search matches the first polygon to the second "
+           "again, from the first side's starts, instead of the second to the first", "planar/matching.py",
+           "(B, A, closed, rotations, other_starts))", "(A, B, closed, rotations, one_starts))"),
     Mutant("reversal-never-searched", "modulo_reversal accepted but the second polygon never matched backwards",
            "planar/shape_space.py",
            "    for backwards in ((False, True) if options.modulo_reversal else (False,)):\n        second",
