@@ -121,8 +121,8 @@ EXTRAPOLATE = 4
 POLISH_TOL = 1e-10
 #: Threads of the search, 1 or 2.  With 2 the screening's two shares (step 1) and then the two sides' searches (step 5)
 #: run at once, the second of each in a helper thread (the compiled loops release the GIL; the same numbers as one
-#: after the other), with 1 one after the other.  The
-#: default is 2 where this process may run on more than one core; :func:`search_threads` overrides it in one thread.
+#: after the other), with 1 one after the other.  The default is 2 where this process may run on more than one core;
+#: :func:`search_threads` overrides it in one thread.
 THREADS = 2 if (len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1) > 1 else 1
 
 
