@@ -74,7 +74,10 @@ rows:
             tests/test_shape_space.py::test_a_hinted_matching_is_measured_beside_the_search,
             tests/test_shape_space.py::test_the_mean_gradient_carries_the_sign_of_each_row_of_the_frame,
             tests/test_shape_space.py::test_an_iteration_whose_steps_all_raise_the_sum_stalls_at_the_last_mean,
-            tests/test_shape_space.py::test_the_two_sides_run_at_once_with_the_same_numbers]
+            tests/test_shape_space.py::test_the_two_sides_run_at_once_with_the_same_numbers,
+            tests/test_shape_space.py::test_the_compiled_follow_is_its_steps_in_python,
+            tests/test_shape_space.py::test_the_kept_starts_are_polished_as_the_ascent_polishes_them,
+            tests/test_shape_space.py::test_both_sides_start_from_the_same_polished_path]
     chapter: shape_space
     mutants: [column-sums-unsquared, best-crossing-weights-swapped, reversal-never-searched,
               registered-at-uniform-parameters, cell-sign-fixed, band-best-choice-wrong-way, grid-values-short-by-one,

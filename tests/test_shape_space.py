@@ -571,7 +571,9 @@ def _threads_of_the_sides(monkeypatch):
 
 def test_the_two_sides_run_at_once_with_the_same_numbers(rng, monkeypatch):
     """With two threads the second side runs in the helper thread while the first runs in the caller's, and the
-    matchings are those of one thread, bitwise (a shared workspace or a side searched twice would differ)."""
+    matchings are those of one thread, bitwise (a shared workspace or a side searched twice would differ); the
+    second side matches the second polygon to the first (a side that matched the first to the second again would
+    run along the wrong polygons, with other values)."""
     from curvelib._pairs import pair_of
 
     names = _threads_of_the_sides(monkeypatch)
@@ -592,6 +594,13 @@ def test_the_two_sides_run_at_once_with_the_same_numbers(rng, monkeypatch):
         for m1, m2 in zip(alone, both):
             assert np.array_equal(m1.x, m2.x) and np.array_equal(m1.y, m2.y)
             assert (m1.angle, m1.value) == (m2.angle, m2.value)
+        # each side's matchings: the first side's run along A then B, the other side's along B then A (its values
+        # those of B matched to A, by the reference's own cut of the path)
+        for side, (P, Q) in zip(mt._both_ways(A, B, True, True), ((A, B), (B, A))):
+            assert len(side) == 2
+            for m in side:
+                assert (m.x[-1] - m.x[0], m.y[-1] - m.y[0]) == pytest.approx((len(P), len(Q)), abs=1e-9)
+                assert ref.path_inner_product(P, Q, m.x, m.y, m.angle) == pytest.approx(m.value, rel=1e-9)
         with mt.search_threads(1):                                      # overridden in this thread only
             names.clear()
             mt.candidates(A, B, **options)

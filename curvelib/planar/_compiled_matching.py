@@ -745,6 +745,19 @@ def _weights_at(A, B, angle, W, C):
 
 
 @_jit
+def _alternated(round_index, found, best, angle, rotations):
+    r"""One step of :func:`follow`'s alternation with the angle: ``(best, angle, more)`` after the round ``round_index``
+    found ``found`` (a matching ``(x, y, value, angle)``) from ``angle``.  A later round that raises the best value by
+    at most a share ``1e-13`` is dropped and stops; a round whose angle moved by at most ``1e-12`` (or without
+    rotations) is kept and stops; otherwise the next round starts from its angle."""
+    if round_index > 0 and found[2] <= best[2] * (1 + 1e-13):
+        return best, angle, False
+    if not rotations or abs(found[3] - angle) < 1e-12:
+        return found, angle, False
+    return found, found[3], True
+
+
+@_jit
 def follow(A, B, start, angle, closed, rotations, r, grid_rounds, rounds, sweeps, tol, extrapolate):
     r"""Steps 3 and 4 of :mod:`curvelib.planar.matching` from the grid start ``start`` (``y = start / r``; 0 for open
     curves) at ``angle``: the best matching met, ``(x, y, value, angle)`` as :func:`crossings_matching` gives it.
@@ -753,9 +766,9 @@ def follow(A, B, start, angle, closed, rotations, r, grid_rounds, rounds, sweeps
     edge) at the angle, then up to ``rounds`` times the ascent (:func:`polish_columns`, ``sweeps``, ``tol``,
     ``extrapolate``; over-relaxed by :math:`\omega = \min(\max(2 - 12/k_1, 1.5), 1.95)`, each round from the last
     one's crossings) and the best angle of its path (``rotations``), each repeated at the angle found while the value
-    rises by more than a share ``1e-13`` and the angle moves by more than ``1e-12`` (once without rotations).  One
-    compiled call, so that the two sides' searches run at once in two threads (the Python of the same steps holds
-    the GIL between its calls: :func:`curvelib.verification.matching_reference.follow_steps`, the same numbers)."""
+    rises and the angle moves (:func:`_alternated`).  One compiled call, so that the two sides' searches run at once
+    in two threads (the Python of the same steps holds the GIL between its calls:
+    :func:`curvelib.verification.matching_reference.follow_steps`, the same numbers)."""
     k1, k2 = A.shape[0], B.shape[0]
     W = np.empty((k1, k2))
     C = np.empty((k1, k2 + 1))
@@ -766,32 +779,26 @@ def follow(A, B, start, angle, closed, rotations, r, grid_rounds, rounds, sweeps
     lo[k1], hi[0] = end, start
     E = np.empty((k1 + 1, end + 1))
     P = np.empty((k1 + 1, end + 1), np.int64)
-    best_x, best_y, best_value, best_angle = np.empty(0), np.empty(0), -np.inf, angle
+    best = (np.empty(0), np.empty(0), -np.inf, angle)
     grid_angle = angle
     for grid_round in range(grid_rounds):
         _weights_at(A, B, grid_angle, W, C)
         band_columns(C, r, lo, hi, E, P)
         y = band_path(P, lo, r) / r
-        ascent_x, ascent_y, ascent_value, ascent_angle = np.empty(0), np.empty(0), -np.inf, grid_angle
+        ascent = (np.empty(0), np.empty(0), -np.inf, grid_angle)
         at = grid_angle
         for ascent_round in range(rounds):
             if ascent_round:
                 _weights_at(A, B, at, W, C)
             polish_columns(C, y, closed, sweeps, tol, omega, extrapolate)
-            x_, y_, value, found_angle = crossings_matching(A, B, W, y, rotations)
-            if ascent_round and value <= ascent_value * (1 + 1e-13):
+            ascent, at, more = _alternated(ascent_round, crossings_matching(A, B, W, y, rotations), ascent, at,
+                                           rotations)
+            if not more:
                 break
-            ascent_x, ascent_y, ascent_value, ascent_angle = x_, y_, value, found_angle
-            if not rotations or abs(found_angle - at) < 1e-12:
-                break
-            at = found_angle
-        if grid_round and ascent_value <= best_value * (1 + 1e-13):
+        best, grid_angle, more = _alternated(grid_round, ascent, best, grid_angle, rotations)
+        if not more:
             break
-        best_x, best_y, best_value, best_angle = ascent_x, ascent_y, ascent_value, ascent_angle
-        if not rotations or abs(ascent_angle - grid_angle) < 1e-12:
-            break
-        grid_angle = ascent_angle
-    return best_x, best_y, best_value, best_angle
+    return best
 
 
 @_jit

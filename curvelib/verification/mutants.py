@@ -249,6 +249,15 @@ MUTANTS = [
     Mutant("grid-values-short-by-one", "the screening's shared grid values of a column stop one point short of the "
            "band (the programme reads a stale or unset value)", "planar/_compiled_matching.py",
            "    for b in range(filled[i, 1] + 1, hi_b + 1):", "    for b in range(filled[i, 1] + 1, hi_b):"),
+    Mutant("follow-keeps-the-first-weights", "the compiled follow polishes every round of the ascent at the weights "
+           "of its first angle, not at the angle the last round found", "planar/_compiled_matching.py",
+           "            if ascent_round:\n                _weights_at(A, B, at, W, C)\n",
+           "            if ascent_round and False:\n                _weights_at(A, B, at, W, C)\n"),
+    Mutant("other-side-start-at-the-wrong-turn", "the other side starts where the polished path meets the second "
+           "polygon's vertex 0 a turn below its start, not above (outside the path: its first point)",
+           "planar/_compiled_matching.py",
+           "turn_x[k] = np.interp(k2 * math.ceil(y_[0] / k2), y_, x_)",
+           "turn_x[k] = np.interp(k2 * math.floor(y_[0] / k2), y_, x_)"),
     Mutant("helper-searches-the-first-side-again", "the second side's search matches the first polygon to the second "
            "again, from the first side's starts, instead of the second to the first", "planar/matching.py",
            "(B, A, closed, rotations, other_starts))", "(A, B, closed, rotations, one_starts))"),
