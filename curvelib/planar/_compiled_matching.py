@@ -26,7 +26,7 @@ from .._compiled import _argsort
 
 __all__ = ["cell_weights", "path_pieces", "best_angle", "path_value", "straight_angles", "column_sums", "column_value",
            "band_columns", "band_path", "screen_runs", "polish_columns", "column_path", "crossings_matching", "follow",
-           "polish_starts"]
+           "polish_starts", "weights_at"]
 
 _jit = numba.njit(cache=True, error_model="numpy", nogil=True)
 
@@ -738,7 +738,7 @@ def crossings_matching(A, B, W, y, rotations):
 
 
 @_jit
-def _weights_at(A, B, angle, W, C):
+def weights_at(A, B, angle, W, C):
     """The cell weights ``W`` at ``angle`` (:func:`cell_weights`) and their column sums ``C`` (:func:`column_sums`)."""
     cell_weights(A, B, complex(math.cos(angle), math.sin(angle)), W)
     column_sums(W, C)
@@ -782,14 +782,14 @@ def follow(A, B, start, angle, closed, rotations, r, grid_rounds, rounds, sweeps
     best = (np.empty(0), np.empty(0), -np.inf, angle)
     grid_angle = angle
     for grid_round in range(grid_rounds):
-        _weights_at(A, B, grid_angle, W, C)
+        weights_at(A, B, grid_angle, W, C)
         band_columns(C, r, lo, hi, E, P)
         y = band_path(P, lo, r) / r
         ascent = (np.empty(0), np.empty(0), -np.inf, grid_angle)
         at = grid_angle
         for ascent_round in range(rounds):
             if ascent_round:
-                _weights_at(A, B, at, W, C)
+                weights_at(A, B, at, W, C)
             polish_columns(C, y, closed, sweeps, tol, omega, extrapolate)
             ascent, at, more = _alternated(ascent_round, crossings_matching(A, B, W, y, rotations), ascent, at,
                                            rotations)
@@ -815,7 +815,7 @@ def polish_starts(A, B, paths, angles, r, rotations, sweeps):
     C = np.empty((A.shape[0], k2 + 1))
     for k in range(count):
         if k == 0 or angles[k] != angles[k - 1]:
-            _weights_at(A, B, angles[k], W, C)
+            weights_at(A, B, angles[k], W, C)
         y = paths[k] / r
         polish_columns(C, y, True, sweeps, 1e-13, 1.8, 0)
         x_, y_, value, angle = crossings_matching(A, B, W, y, rotations)

@@ -80,13 +80,12 @@ from .._pairs import PolygonPair
 from ._compiled_matching import (
     band_columns,
     band_path,
-    cell_weights,
-    column_sums,
     follow,
     path_pieces,
     polish_starts,
     screen_runs,
     straight_angles,
+    weights_at,
 )
 from ._compiled_matching import path_value as compiled_path_value
 
@@ -166,10 +165,8 @@ def path_value(A, B, x, y, rotations):
 
 def _weights(A, B, angle):
     """The cell weights ``W`` (``(k1, k2)``) at ``angle`` and their column sums ``C`` (``(k1, k2 + 1)``)."""
-    W = np.empty((len(A), len(B)))
-    cell_weights(A, B, complex(np.cos(angle), np.sin(angle)), W)
-    C = np.empty((len(A), len(B) + 1))
-    column_sums(W, C)
+    W, C = np.empty((len(A), len(B))), np.empty((len(A), len(B) + 1))
+    weights_at(A, B, angle, W, C)
     return W, C
 
 

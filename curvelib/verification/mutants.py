@@ -251,8 +251,8 @@ MUTANTS = [
            "    for b in range(filled[i, 1] + 1, hi_b + 1):", "    for b in range(filled[i, 1] + 1, hi_b):"),
     Mutant("follow-keeps-the-first-weights", "the compiled follow polishes every round of the ascent at the weights "
            "of its first angle, not at the angle the last round found", "planar/_compiled_matching.py",
-           "            if ascent_round:\n                _weights_at(A, B, at, W, C)\n",
-           "            if ascent_round and False:\n                _weights_at(A, B, at, W, C)\n"),
+           "            if ascent_round:\n                weights_at(A, B, at, W, C)\n",
+           "            if ascent_round and False:\n                weights_at(A, B, at, W, C)\n"),
     Mutant("other-side-start-at-the-wrong-turn", "the other side starts where the polished path meets the second "
            "polygon's vertex 0 a turn below its start, not above (outside the path: its first point)",
            "planar/_compiled_matching.py",
