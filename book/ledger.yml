@@ -77,7 +77,11 @@ rows:
             tests/test_shape_space.py::test_the_two_sides_run_at_once_with_the_same_numbers,
             tests/test_shape_space.py::test_the_compiled_follow_is_its_steps_in_python,
             tests/test_shape_space.py::test_the_kept_starts_are_polished_as_the_ascent_polishes_them,
-            tests/test_shape_space.py::test_both_sides_start_from_the_same_polished_path]
+            tests/test_shape_space.py::test_both_sides_start_from_the_same_polished_path,
+            tests/test_shape_space.py::test_each_half_of_the_starts_is_screened_kept_and_polished_in_one_call,
+            tests/test_shape_space.py::test_the_best_distinct_starts_are_the_greedy_choice,
+            tests/test_shape_space.py::test_the_points_at_edge_coordinates_lie_on_their_edges,
+            tests/test_shape_space.py::test_near_a_perfect_match_the_ascent_stops_within_a_share_of_what_the_value_lacks]
     chapter: shape_space
     mutants: [column-sums-unsquared, best-crossing-weights-swapped, reversal-never-searched,
               registered-at-uniform-parameters, cell-sign-fixed, band-best-choice-wrong-way, grid-values-short-by-one,

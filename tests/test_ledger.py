@@ -133,7 +133,7 @@ def test_a_mutant_of_a_compiled_function_recompiles_the_kernels_that_call_it(tmp
     assert cached
     broken_sort = Mutant("argsort-skips-the-root", "the heap built without its root", "_compiled.py",
                          "for root in range(n // 2 - 1, -1, -1):", "for root in range(n // 2 - 1, 0, -1):")
-    callers = ("_argsort", "best_angle", "path_value", "crossings_matching", "follow", "polish_starts")
+    callers = ("_argsort", "best_angle", "path_value", "crossings_matching", "follow", "polish_starts", "screen_share")
     without_callers = [n for n in cached if cached_kernel(n) not in callers]
     assert 0 < len(without_callers) < len(cached)
     by_name = {m.name: m for m in MUTANTS}

@@ -197,7 +197,8 @@ def test_the_compiled_kernels_are_their_references(rng):
         assert cm.column_value(C, full) == pytest.approx(plain[5], rel=1e-13)
         turn = np.array([complex(np.cos(angle), np.sin(angle))])
         for parts in (1, 2):
-            # one bin: Maes' divide and conquer between the first path and its shift by a turn (one share)
+            # one bin: Maes' divide and conquer between the first path and its shift by a turn (one share), or
+            # between the first paths of the two shares (each found in the whole rectangle by both shares)
             values, paths = _screened(A, B, r, np.zeros(M, np.int64), turn, 0, parts)
             assert values == pytest.approx(plain, rel=1e-13)
             assert [cm.column_value(C, p / r) for p in paths] == pytest.approx(values, rel=1e-13)
@@ -208,14 +209,19 @@ def test_the_compiled_kernels_are_their_references(rng):
             assert values == pytest.approx(plain, rel=1e-13)
             assert [cm.column_value(C, p / r) for p in paths] == pytest.approx(values, rel=1e-13)
             # a band of one edge (a heuristic: values may fall short): genuine paths, none above the plain programme,
-            # each share's first run's first path the best, each later one within the band round the run before's,
-            # shifted
+            # each share's first path (at the first of its half of the starts, beginning a run) the best, each later
+            # run's first path within the band round the run before's, shifted
             values, paths = _screened(A, B, r, bins, np.repeat(turn, 2), r, parts)
             assert [cm.column_value(C, p / r) for p in paths] == pytest.approx(values, rel=1e-13)
             assert np.all(values <= plain * (1 + 1e-13))
-            runs = np.flatnonzero(np.diff(bins, prepend=-1))
-            shares = runs[[len(runs) * part // parts for part in range(parts)]]
+            shares = np.array([M * part // parts for part in range(parts)])
+            runs = np.union1d(np.flatnonzero(np.diff(bins, prepend=-1)), shares)
             assert values[shares] == pytest.approx(plain[shares], rel=1e-13)
+            if parts == 2:
+                # the first share bounds its last run by the second share's first path, found as that share finds it
+                first_share, second_share = (cm.screen_runs(A, B, r, bins, np.repeat(turn, 2), r, part, 2)[1]
+                                             for part in (0, 1))
+                assert np.array_equal(first_share[M // 2], second_share[M // 2])
             for before, first in zip(runs[:-1], runs[1:]):
                 if first not in shares:
                     assert np.abs(paths[first, 1:-1] - paths[before, 1:-1] - (first - before)).max() <= r
@@ -226,7 +232,7 @@ def test_the_compiled_kernels_are_their_references(rng):
             k1, k2 = len(first), len(second)
             expected = [cm.path_value(first, second, np.array([0.0, k1]), np.array([s / r, s / r + k2]), True)[1]
                         for s in range(r * k2)]
-            gap = (cm.straight_angles(first, second, r) - np.array(expected)) % np.pi
+            gap = (cm.straight_angles(first, second, r, 0, r * k2) - np.array(expected)) % np.pi
             assert np.minimum(gap, np.pi - gap).max() < 1e-12
     # their order by buckets: spread keys, repeated ones (parallel edges) and keys crowded into one bucket
     for keys in (rng.uniform(0, np.pi, 130), np.repeat(rng.uniform(0, np.pi, 20), 3), 1e-3 * rng.uniform(0, 1, 40),
@@ -300,6 +306,89 @@ def test_the_kept_starts_are_polished_as_the_ascent_polishes_them(rng):
         turn = k2 * np.ceil(y_[0] / k2)
         on_line = np.flatnonzero(np.isclose(ye, turn, atol=1e-9))
         assert turn_x[k] == pytest.approx(xe[on_line[0]], abs=1e-9) or y_[0] == turn == 0.0
+
+
+@pytest.mark.parametrize("rotations", [True, False])
+def test_each_half_of_the_starts_is_screened_kept_and_polished_in_one_call(rng, rotations):
+    """screen_share against its steps called one by one: the bins of its own starts and of the next half's first
+    (straight_angles' best angles in SCREEN_ANGLES bins, each screened at its middle), screen_runs, the best starts
+    more than half an edge apart (distinct_best, in the share's own starts only) and polish_starts at their bins'
+    middles: the same numbers, bitwise (a bin read at the wrong start, a kept start of the other half, an angle off
+    the bin's middle differ)."""
+    A, B = ref.lifts_of(closed_polygon(rng, 17), True), ref.lifts_of(closed_polygon(rng, 13), True)
+    r, k2, count, keep = 2, 13, 7, 4
+    M = r * k2
+    if rotations:
+        bins = np.floor(cm.straight_angles(A, B, r, 0, M) % np.pi * (count / np.pi)).astype(np.int64) % count
+        middles = (np.arange(count) + 0.5) * (np.pi / count)
+        turns = np.cos(middles) + 1j * np.sin(middles)
+    else:
+        bins, turns = np.zeros(M, np.int64), np.ones(1, complex)
+    for part in (0, 1):
+        values, paths, low, high = cm.screen_runs(A, B, r, bins, turns, 5, part, 2)
+        assert (low, high) == (M * part // 2, M * (part + 1) // 2)
+        kept = low + cm.distinct_best(np.arange(low, high) / r, k2, values[low:high], keep)
+        assert len(kept) == keep and np.all((low <= kept) & (kept < high))
+        at = middles[bins[kept]] if rotations else np.zeros(keep)
+        expected = cm.polish_starts(A, B, paths[kept], at, r, rotations, 3)
+        found = cm.screen_share(A, B, r, count, rotations, 5, part, 2, keep, 3)
+        for a, b in zip(found, expected):
+            np.testing.assert_array_equal(a, b)
+
+
+def test_the_best_distinct_starts_are_the_greedy_choice(rng):
+    """distinct_best against the greedy choice written out: the best value, then the best of those more than half an
+    edge (round the polygon) from every one chosen; ties in index order; fewer than asked when the rest are too near."""
+    for trial in range(100):
+        k2 = int(rng.integers(3, 30))
+        where = rng.uniform(0, k2, int(rng.integers(1, 60)))
+        values = np.round(rng.normal(size=len(where)), 1)                # many ties
+        for count in (1, 3, 40):
+            chosen = []
+            for k in np.argsort(-values, kind="stable"):
+                gaps = [abs(where[k] - where[c]) % k2 for c in chosen]
+                if all(min(g, k2 - g) > 0.5 for g in gaps):
+                    chosen.append(k)
+            assert list(cm.distinct_best(where, k2, values, count)) == chosen[:count]
+
+
+def test_the_points_at_edge_coordinates_lie_on_their_edges(rng):
+    """points_at (the registered polygon's points): edge coordinate i + f is the point f along edge i, the last edge
+    up to its end, for open and closed polygons."""
+    for closed in (True, False):
+        c = closed_polygon(rng, 9) if closed else open_polygon(rng, 10)
+        e = (np.roll(c, -1, axis=0) - c if closed else np.diff(c, axis=0)) @ np.array([1.0, 1j])
+        t = np.concatenate([[0.0, 9.0], rng.uniform(0, 9, 30), np.arange(9.0)])
+        out = np.empty((len(t), 2))
+        cm.points_at(c, e, t, out)
+        i = np.minimum(np.floor(t).astype(int), 8)
+        ends = np.roll(c, -1, axis=0) if closed else c[1:]
+        np.testing.assert_allclose(out, c[i] + (t - i)[:, None] * (ends[i] - c[i]), rtol=0, atol=1e-14)
+
+
+def test_near_a_perfect_match_the_ascent_stops_within_a_share_of_what_the_value_lacks():
+    """Two samplings of one curve (the second at a warp), n = 128 and 192: the value F of the best path is within
+    1e-4 of its bound 1, and the distance goes as the square root of 1 - F, so the ascent must stop when a sweep
+    gains a small share of 1 - F (POLISH_TOL), not of F: then less than 1e-5 of 1 - F remains to the ascent's
+    limit.  A stop at the same share of F leaves 2% to 8% of it here (so the case tells the two rules apart)."""
+    def curve(s):
+        return np.stack([np.cos(s) + 0.3 * np.cos(2 * s), np.sin(s) + 0.1 * np.sin(3 * s)], 1)
+
+    for n in (128, 192):
+        t = 2 * np.pi * np.arange(n) / n
+        A, B = ref.lifts_of(curve(t), True), ref.lifts_of(curve(t + 0.3 * np.sin(t)), True)
+        W, C = mt._weights(A, B, 0.0)
+        start = mt._grid_search(C, 0, 2)
+        limit = start.copy()
+        cm.polish_columns(C, limit, True, 100000, 0.0, 1.7, 4)        # until a sweep gains nothing
+        best = cm.column_value(C, limit)
+        assert 0 < 1 - best < 1e-4
+        left = []
+        for tol in (mt.POLISH_TOL, mt.POLISH_TOL * best / (1 - best)):
+            y = start.copy()
+            cm.polish_columns(C, y, True, mt.SWEEPS, tol, 1.7, mt.EXTRAPOLATE)
+            left.append((best - cm.column_value(C, y)) / (1 - best))
+        assert 0 <= left[0] < 1e-5 and left[1] > 1e-2
 
 
 @pytest.mark.parametrize("n", [40, 160])

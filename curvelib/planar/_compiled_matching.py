@@ -25,8 +25,8 @@ import numpy as np
 from .._compiled import _argsort
 
 __all__ = ["cell_weights", "path_pieces", "best_angle", "path_value", "straight_angles", "column_sums", "column_value",
-           "band_columns", "band_path", "screen_runs", "polish_columns", "column_path", "crossings_matching", "follow",
-           "polish_starts", "weights_at"]
+           "band_columns", "band_path", "screen_runs", "screen_share", "polish_columns", "column_path", "crossings_matching", "follow",
+           "polish_starts", "weights_at", "points_at", "distinct_best"]
 
 _jit = numba.njit(cache=True, error_model="numpy", nogil=True)
 
@@ -158,16 +158,16 @@ def _bucket_argsort(keys, order, span, first, place):
 
 
 @_jit
-def straight_angles(A, B, r):
+def straight_angles(A, B, r, low, high):
     r"""The best angle (:func:`path_value`) of the straight path from ``(0, s / r)`` to ``(k1, s / r + k2)`` for every
-    start ``0 <= s < r k2`` (``(r k2,)``).
+    start ``low <= s < high`` (``(high - low,)``; all of them: ``0`` and ``r k2``).
 
     The same pieces and the same sweep over the turning signs as :func:`path_value` with :func:`best_angle`, with
     what does not depend on the start done once: the arguments of :math:`\bar A_iB_j` are differences of the
     lifts' arguments, and a straight path's pieces are the merged cuts of two arithmetic progressions (at
     :math:`t = i/k_1` and :math:`t = (j - y_0)/k_2`), each piece worth :math:`\sqrt{k_1k_2}\,\Delta t`."""
     k1, k2 = A.shape[0], B.shape[0]
-    out = np.empty(r * k2)
+    out = np.empty(high - low)
     arg_a = np.empty(k1)
     arg_b = np.empty(k2)
     for i in range(k1):
@@ -180,7 +180,7 @@ def straight_angles(A, B, r):
     order = np.empty(cap, np.int64)
     first, place = np.empty(cap + 1, np.int64), np.empty(cap, np.int64)
     scale = math.sqrt(k1 * k2)                                    # sqrt(dx dy) = sqrt(k1 k2) dt on the straight path
-    for s in range(r * k2):
+    for s in range(low, high):
         y0 = s / r
         n = 0
         t0 = 0.0
@@ -221,7 +221,7 @@ def straight_angles(A, B, r):
             S -= 2.0 * w[order[k]]
             if S.real * S.real + S.imag * S.imag > largest:
                 best, largest = S, S.real * S.real + S.imag * S.imag
-        out[s] = -math.atan2(best.imag, best.real)
+        out[s - low] = -math.atan2(best.imag, best.real)
     return out
 
 
@@ -421,8 +421,9 @@ def screen_runs(A, B, r, bins, rotations, band, part, parts):
     start ``s / r`` to ``s / r + k2`` as its crossings (grid indices).  The starts ``0 <= s < r k2`` fall into runs of one
     bin ``bins[s]`` (``(r k2,)``), each run screened at the weights of its bin's rotation ``rotations[bins[s]]``
     (:func:`cell_weights`, computed once per bin, as are the grid values of their columns).  With two shares the
-    first holds the first half of the runs, the second the rest, each screened alone (the shares of one screening in
-    two threads, with the same numbers as one after the other):
+    first holds the first half of the starts (``low = r k2 part // parts <= s < high``), the second the rest, each
+    screened alone (the shares of one screening in two threads, with the same numbers as one after the other), a
+    share's first start beginning a run; a share reads ``bins`` at its own starts and at ``high`` (modulo a turn) only:
 
     1. each run's first path, by one programme: the share's first run's in the whole rectangle, each later one's
        within ``band`` grid points of the run before's first path, shifted by the starts' difference, and so the
@@ -436,17 +437,24 @@ def screen_runs(A, B, r, bins, rotations, band, part, parts):
     per run, the rest narrow."""
     k1, k2 = A.shape[0], B.shape[0]
     M = r * k2
+    low, high = M * part // parts, M * (part + 1) // parts         # the share's starts
     runs = np.empty(M + 1, np.int64)                              # each run's first start, then M
     count = 0
+    own_first, own_last = -1, -1
     for s in range(M):
-        if s == 0 or bins[s] != bins[s - 1]:
+        if s == low:
+            own_first = count
+        if s == high:
+            own_last = count
+        if s == 0 or s == low or s == high or bins[s] != bins[s - 1]:   # a share's first start begins a run
             runs[count] = s
             count += 1
     runs[count] = M
+    if own_last < 0:
+        own_last = count
     values = np.full(M, -np.inf)
     paths = np.zeros((M + 1, k1 + 1), np.int64)                   # and the first run's first path, a turn on
-    own_first, own_last = count * part // parts, count * (part + 1) // parts
-    if own_first == own_last:
+    if low == high:
         return values, paths[:M], 0, 0
     W = np.empty((k1, k2))
     C = np.empty((rotations.shape[0], k1, k2 + 1))
@@ -468,7 +476,7 @@ def screen_runs(A, B, r, bins, rotations, band, part, parts):
             column_sums(W, C[b])
             done[b] = True
         for i in range(k1 + 1):
-            if k == own_first:
+            if k == own_first or k == own_last:                   # a share's first path, and the next share's
                 lo[i], hi[i] = first, first + M
             else:
                 centre = paths[runs[k - 1], i] + first - runs[k - 1]
@@ -489,6 +497,38 @@ def screen_runs(A, B, r, bins, rotations, band, part, parts):
         _divide_starts(C[b], r, Qg[b], filled[b], runs[k], runs[k + 1], M, paths, values, lo, hi, E, P, work,
                        band_stack, stack)
     return values, paths[:M], runs[own_first], runs[own_last]
+
+
+@_jit
+def screen_share(A, B, r, angles, rotations, band, part, parts, keep, sweeps):
+    r"""Steps 1 and 2 of :mod:`curvelib.planar.matching` for share ``part`` of ``parts`` of the starts (closed curves):
+    the bins of its starts (modulo ``rotations``: the best angle of the straight path from each, :func:`straight_angles`,
+    in ``angles`` bins of ``[0, pi)``, each screened at its middle; else one bin at 0), their screening
+    (:func:`screen_runs`, ``band``), the ``keep`` best starts more than half an edge apart (:func:`distinct_best`) and
+    their polish (:func:`polish_starts`, ``sweeps``): its ``(values, found_angles, first_y, turn_x)``, ``(keep,)`` at most.
+    One compiled call per share, so that the two shares run at once in two threads with nothing between them."""
+    k2 = B.shape[0]
+    M = r * k2
+    low, high = M * part // parts, M * (part + 1) // parts
+    bins = np.zeros(M, np.int64)
+    turns = np.ones(angles if rotations else 1, np.complex128)
+    width = math.pi / angles
+    if rotations:
+        for b in range(angles):
+            turns[b] = complex(math.cos((b + 0.5) * width), math.sin((b + 0.5) * width))
+        own = straight_angles(A, B, r, low, high)
+        after = straight_angles(A, B, r, high % M, high % M + 1)           # the next share's first start's bin
+        for s in range(low, high + 1):
+            straight = (own[s - low] if s < high else after[0]) % math.pi
+            bins[s % M] = int(math.floor(straight * (angles / math.pi))) % angles
+    values, paths, first, last = screen_runs(A, B, r, bins, turns, band, part, parts)
+    places = np.arange(low, high) / r
+    kept = low + distinct_best(places, k2, values[low:high], keep)
+    at = np.zeros(kept.shape[0])
+    if rotations:
+        for k in range(kept.shape[0]):
+            at[k] = (bins[kept[k]] + 0.5) * width
+    return polish_starts(A, B, paths[kept], at, r, rotations, sweeps)
 
 
 @_jit
@@ -543,9 +583,11 @@ def polish_columns(C, y, closed, sweeps, tol, omega, extrapolate):
     ``omega``, kept between the neighbours) until a sweep lowers the value, plainly from then on; a closed path's
     first crossing moves too (the last one ``k2`` above it).  Unlike an ascent through fixed cells, a crossing may
     move past a corner, so the cells of the path change.  Stops when a sweep raises the value by at most ``tol``
-    times it; returns the sweeps done.  Every ``extrapolate`` plain sweeps (0: never) the crossings jump along the
-    last two steps if that raises the value (:func:`_extrapolated`): a chain that converges slowly (``O(k1^2)``
-    plain sweeps) or creeps gets most of the way at once.  The same numbers as the plain ascent with those jumps
+    times what it lacks of its bound 1 (Cauchy-Schwarz; near a perfect match the distance goes as the square root of
+    that, so a share of the value itself would stop far short); returns the sweeps done.  Every ``extrapolate``
+    plain sweeps (0: never) the crossings jump along the last two steps if that raises the value
+    (:func:`_extrapolated`): a chain that converges slowly (``O(k1^2)`` plain sweeps) or creeps gets most of the way
+    at once.  The same numbers as the plain ascent with those jumps
     (:func:`curvelib.verification.matching_reference.plain_polish`), with less work: a crossing that stayed put is
     not stepped again until a neighbour moves, and the value is summed during the sweep."""
     k1 = y.shape[0] - 1
@@ -591,7 +633,7 @@ def polish_columns(C, y, closed, sweeps, tol, omega, extrapolate):
         new_value += math.sqrt(max(_q(C, k1 - 1, y[k1]) - _q(C, k1 - 1, y[k1 - 1]), 0.0))
         if new_value < value:
             omega = 1.0                                          # over-relaxation overshot: plain ascent from here
-        elif new_value - value <= tol * new_value:
+        elif new_value - value <= tol * (1.0 - new_value):
             return sweep + 1
         value = new_value
         if omega == 1.0:
@@ -738,6 +780,41 @@ def crossings_matching(A, B, W, y, rotations):
 
 
 @_jit
+def points_at(c, e, t, out):
+    """The points (``out``, ``(K, 2)``) of the polygon with vertices ``c`` (``(k + 1, 2)`` open, ``(k, 2)`` closed) and
+    complex edges ``e`` (``(k,)``) at the edge coordinates ``t`` (``(K,)``, ``0 <= t <= k``): edge ``i`` at
+    ``i <= t <= i + 1``, the last edge up to ``t = k``."""
+    k = e.shape[0]
+    for m in range(t.shape[0]):
+        i = min(max(int(math.floor(t[m])), 0), k - 1)
+        frac = t[m] - i
+        out[m, 0] = c[i, 0] + frac * e[i].real
+        out[m, 1] = c[i, 1] + frac * e[i].imag
+
+
+@_jit
+def distinct_best(where, k2, values, count):
+    """The indices (``(at most count,)``) of the ``count`` best ``values`` (``(m,)``, ties in index order) whose places
+    ``where`` (``(m,)``, edge coordinates on a closed polygon of ``k2`` edges) are more than half an edge apart: the
+    best one, then the best of those more than half an edge from every one chosen, and so on."""
+    chosen = np.empty(count, np.int64)
+    n = 0
+    for k in np.argsort(-values, kind="mergesort"):
+        apart = True
+        for c in range(n):
+            gap = abs(where[k] - where[chosen[c]]) % k2
+            if not min(gap, k2 - gap) > 0.5:
+                apart = False
+                break
+        if apart:
+            chosen[n] = k
+            n += 1
+            if n == count:
+                break
+    return chosen[:n].copy()
+
+
+@_jit
 def weights_at(A, B, angle, W, C):
     """The cell weights ``W`` at ``angle`` (:func:`cell_weights`) and their column sums ``C`` (:func:`column_sums`)."""
     cell_weights(A, B, complex(math.cos(angle), math.sin(angle)), W)
@@ -758,15 +835,16 @@ def _alternated(round_index, found, best, angle, rotations):
 
 
 @_jit
-def follow(A, B, start, angle, closed, rotations, r, grid_rounds, rounds, sweeps, tol, extrapolate):
+def follow(A, B, start, angle, closed, rotations, r, grid_rounds, rounds, sweeps, tol, extrapolate, rough):
     r"""Steps 3 and 4 of :mod:`curvelib.planar.matching` from the grid start ``start`` (``y = start / r``; 0 for open
     curves) at ``angle``: the best matching met, ``(x, y, value, angle)`` as :func:`crossings_matching` gives it.
 
     Up to ``grid_rounds`` times: the best grid path (:func:`band_columns` on the whole rectangle, ``r`` points per
-    edge) at the angle, then up to ``rounds`` times the ascent (:func:`polish_columns`, ``sweeps``, ``tol``,
-    ``extrapolate``; over-relaxed by :math:`\omega = \min(\max(2 - 12/k_1, 1.5), 1.95)`, each round from the last
-    one's crossings) and the best angle of its path (``rotations``), each repeated at the angle found while the value
-    rises and the angle moves (:func:`_alternated`).  One compiled call, so that the two sides' searches run at once
+    edge) at the angle, then up to ``rounds`` times the ascent (:func:`polish_columns`, ``sweeps``, ``extrapolate``;
+    over-relaxed by :math:`\omega = \min(\max(2 - 12/k_1, 1.5), 1.95)`, each round from the last one's crossings;
+    to ``tol`` in the last round, to ``rough`` in the others, and a round that stops the alternation early polished on
+    to ``tol``) and the best angle of its path (``rotations``), each repeated at the angle found while the value rises
+    and the angle moves (:func:`_alternated`).  One compiled call, so that the two sides' searches run at once
     in two threads (the Python of the same steps holds the GIL between its calls:
     :func:`curvelib.verification.matching_reference.follow_steps`, the same numbers)."""
     k1, k2 = A.shape[0], B.shape[0]
@@ -790,10 +868,14 @@ def follow(A, B, start, angle, closed, rotations, r, grid_rounds, rounds, sweeps
         for ascent_round in range(rounds):
             if ascent_round:
                 weights_at(A, B, at, W, C)
-            polish_columns(C, y, closed, sweeps, tol, omega, extrapolate)
+            final = ascent_round == rounds - 1
+            polish_columns(C, y, closed, sweeps, tol if final else rough, omega, extrapolate)
             ascent, at, more = _alternated(ascent_round, crossings_matching(A, B, W, y, rotations), ascent, at,
                                            rotations)
             if not more:
+                if not final and rough > tol:
+                    polish_columns(C, y, closed, sweeps, tol, omega, extrapolate)
+                    ascent, at, more = _alternated(1, crossings_matching(A, B, W, y, rotations), ascent, at, rotations)
                 break
         best, grid_angle, more = _alternated(grid_round, ascent, best, grid_angle, rotations)
         if not more:

@@ -38,17 +38,21 @@ starts need not cross, and the best choice on one line moves up with the point o
    rotations the starts are split into runs by the best angle of the straight path from them (it turns once through
    :math:`[0, \pi)` as the start goes round), each run screened at the middle of its bin
    (:data:`SCREEN_ANGLES` bins): its first path by one programme near the first path of the run before
-   (:data:`SCREEN_BAND`), the rest of the run between its first path and the next run's; the runs in two shares,
-   each from one programme on the whole rectangle, the two at once in two threads (:data:`THREADS`);
-2. the best :data:`SCREEN_KEEP` distinct starts polished by a short step 4 (:data:`SCREEN_SWEEPS` sweeps) and the best
-   :data:`SEEDS` of them followed;
+   (:data:`SCREEN_BAND`), the rest of the run between its first path and the next run's; the two halves of the
+   starts apart, each from one programme on the whole rectangle and bounded by the other half's first path (found
+   as that half finds it), the two at once in two threads (:data:`THREADS`);
+2. in each half, its best :data:`SCREEN_KEEP` distinct starts polished by a short step 4 (:data:`SCREEN_SWEEPS`
+   sweeps; steps 1 and 2 of a half in one compiled call,
+   :func:`curvelib.planar._compiled_matching.screen_share`), and the best :data:`SEEDS` of both halves followed;
 3. dynamic programming over the ``y_i`` on a grid of :func:`grid_points` points per edge of the second polygon;
 4. coordinate ascent on the ``y_i``, each moved to its exact best place between its neighbours (past corners too,
    so the cells of the path change; closed curves: the start moves as well; every :data:`EXTRAPOLATE` plain sweeps a
    jump along the last two steps, to their geometric limit or, if they do not shrink, by doubling steps, kept if it
    raises :math:`F`), alternating with the best angle of the path (exact,
-   :func:`curvelib.planar._compiled_matching.best_angle`) until neither improves; steps 3 and 4 again at the angle
-   found (:data:`GRID_ROUNDS` in all; steps 3 and 4 in one compiled call,
+   :func:`curvelib.planar._compiled_matching.best_angle`) until neither improves (:data:`ROUNDS`); each ascent stops
+   when a sweep gains at most a share of what :math:`F` lacks of its bound 1 (the distance goes as the square root
+   of :math:`1 - F` near a perfect match): :data:`ROUGH_TOL` while the angle may still move, :data:`POLISH_TOL` in the
+   last round; steps 3 and 4 again at the angle found (:data:`GRID_ROUNDS` in all; steps 3 and 4 in one compiled call,
    :func:`curvelib.planar._compiled_matching.follow`);
 5. steps 3 and 4 from the other side as well (the second polygon matched to the first, the path read backwards),
    from the same polished paths where they meet the second polygon's vertex 0: the two searches put their grids on
@@ -80,18 +84,18 @@ from .._pairs import PolygonPair
 from ._compiled_matching import (
     band_columns,
     band_path,
+    distinct_best,
     follow,
     path_pieces,
-    polish_starts,
-    screen_runs,
-    straight_angles,
+    points_at,
+    screen_share,
     weights_at,
 )
 from ._compiled_matching import path_value as compiled_path_value
 
 __all__ = ["Matching", "unit_lift", "grid_points", "match", "candidates", "path_value", "registered_pair",
            "common_refinement", "SEEDS", "ROUNDS", "GRID_ROUNDS", "COARSE_EDGES", "SCREEN_POINTS", "SCREEN_ANGLES",
-           "SCREEN_BAND", "SCREEN_KEEP", "SCREEN_SWEEPS", "SWEEPS", "EXTRAPOLATE", "POLISH_TOL", "THREADS",
+           "SCREEN_BAND", "SCREEN_KEEP", "SCREEN_SWEEPS", "SWEEPS", "EXTRAPOLATE", "POLISH_TOL", "ROUGH_TOL", "THREADS",
            "search_threads"]
 
 #: Starts (closed curves) followed through the whole search, from each side.
@@ -108,19 +112,21 @@ SCREEN_POINTS = 2
 SCREEN_ANGLES = 24
 #: The first path of a run is sought within this share of a turn of the last path of the run before.
 SCREEN_BAND = 0.125
-#: Starts kept from the screening and polished before the best :data:`SEEDS` are chosen.
-SCREEN_KEEP = 10
+#: Starts kept from the screening of each half of the starts and polished before the best :data:`SEEDS` are chosen.
+SCREEN_KEEP = 8
 #: Sweeps of the ascent on each kept start.
 SCREEN_SWEEPS = 8
 #: Sweeps of the coordinate ascent, at most.
 SWEEPS = 20000
 #: Plain sweeps of the ascent between extrapolations of its steps (0 for none).
 EXTRAPOLATE = 4
-#: The ascent stops when a sweep raises the value by at most this share of it.
-POLISH_TOL = 1e-10
-#: Threads of the search, 1 or 2.  With 2 the screening's two shares (step 1) and then the two sides' searches (step 5)
-#: run at once, the second of each in a helper thread (the compiled loops release the GIL; the same numbers as one
-#: after the other), with 1 one after the other.  The default is 2 where this process may run on more than one core;
+#: The ascent stops when a sweep raises the value :math:`F` by at most this share of :math:`1 - F` (its last round).
+POLISH_TOL = 1e-7
+#: The same share in the rounds of the ascent before the last, whose angle may still move (their paths are rough).
+ROUGH_TOL = 1e-5
+#: Threads of the search, 1 or 2.  With 2 the two halves of the screening (steps 1 and 2) and then the two sides'
+#: searches (step 5) run at once, the second of each in a helper thread (the compiled loops release the GIL; the same
+#: numbers as one after the other), with 1 one after the other.  The default is 2 where this process may run on more than one core;
 #: :func:`search_threads` overrides it in one thread.
 THREADS = 2 if (len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1) > 1 else 1
 
@@ -188,7 +194,7 @@ def _follow(A, B, start, angle, closed, rotations) -> Matching:
     """Steps 3 and 4 of the module docstring from ``y = start / r``, alternating with the angle: the best matching
     (:func:`curvelib.planar._compiled_matching.follow`, one compiled call)."""
     x, y, value, found = follow(A, B, start, angle, closed, rotations, grid_points(len(A), len(B)), GRID_ROUNDS,
-                                ROUNDS, SWEEPS, POLISH_TOL, EXTRAPOLATE)
+                                ROUNDS, SWEEPS, POLISH_TOL, EXTRAPOLATE, ROUGH_TOL)
     return Matching(x=x, y=y, angle=float(found), value=float(value))
 
 
@@ -214,25 +220,13 @@ def _starts(A, B, rotations):
     ends = np.append(vertices, len(B)).astype(float)
     ends_a = np.append(cut, len(A)).astype(float)
     M = r * len(Bc)
-    if rotations:
-        # the best angle of the straight path from each start turns once through [0, pi) as the start goes round (by
-        # half the second curve's turning): no one angle serves every start, so the starts fall into runs of close
-        # angles, each screened at one angle (best paths need not cross at one weight, not at several)
-        straight = straight_angles(Ac, Bc, r) % np.pi
-        bins = np.floor(straight * (SCREEN_ANGLES / np.pi)).astype(np.int64) % SCREEN_ANGLES
-        angles = (np.arange(SCREEN_ANGLES) + 0.5) * (np.pi / SCREEN_ANGLES)    # each bin screened at its middle
-    else:
-        bins, angles = np.zeros(M, np.int64), np.zeros(1)
-    # the runs of starts of one bin, each at its bin's angle, in two compiled passes over two shares of the runs
-    turns = np.array([complex(np.cos(a), np.sin(a)) for a in angles])
-    values, paths = np.empty(M), np.empty((M, len(Ac) + 1), np.int64)
-    for share_values, share_paths, low, high in _in_two(screen_runs, *[(Ac, Bc, r, bins, turns, int(SCREEN_BAND * M),
-                                                                         part, 2) for part in (0, 1)]):
-        values[low:high], paths[low:high] = share_values[low:high], share_paths[low:high]
-    at = angles[bins]
-    kept = np.array(_distinct(np.arange(M) / r, len(Bc), values, SCREEN_KEEP), np.int64)
-    # the kept starts polished (step 4, short) at their angles, then ranked again
-    value, found, first_y, turn_x = polish_starts(Ac, Bc, paths[kept], at[kept], r, rotations, SCREEN_SWEEPS)
+    # the best angle of the straight path from each start turns once through [0, pi) as the start goes round (by half
+    # the second curve's turning): no one angle serves every start, so the starts fall into runs of close angles, each
+    # screened at one angle (best paths need not cross at one weight, not at several); each half of the starts
+    # screened, its best kept and polished in one compiled call, the two at once
+    shares = _in_two(screen_share, *[(Ac, Bc, r, SCREEN_ANGLES, rotations, int(SCREEN_BAND * M), part, 2, SCREEN_KEEP,
+                                      SCREEN_SWEEPS) for part in (0, 1)])
+    value, found, first_y, turn_x = map(np.concatenate, zip(*shares))
     # each start as a point of the fine polygon: its share of the coarse edge, on the fine vertices
     where = np.interp(first_y % len(Bc), np.arange(len(ends)), ends)
     chosen = _distinct(where, len(B), value, SEEDS)
@@ -244,14 +238,9 @@ def _starts(A, B, rotations):
 
 def _distinct(where, k2, values, count):
     """The indices of the ``count`` best ``values`` whose starts ``where`` are more than half an edge apart on a
-    polygon of ``k2`` edges (the ascent merges nearby starts)."""
-    chosen = []
-    for k in np.argsort(-values, kind="stable"):
-        if all(min(abs(where[k] - where[c]) % k2, k2 - abs(where[k] - where[c]) % k2) > 0.5 for c in chosen):
-            chosen.append(int(k))
-        if len(chosen) == count:
-            break
-    return chosen
+    polygon of ``k2`` edges (the ascent merges nearby starts; :func:`curvelib.planar._compiled_matching.distinct_best`)."""
+    return [int(k) for k in distinct_best(np.ascontiguousarray(where, dtype=float), k2,
+                                          np.ascontiguousarray(values, dtype=float), count)]
 
 
 def match(A, B, *, closed: bool, rotations: bool) -> Matching:
@@ -389,8 +378,8 @@ def registered_pair(pair: PolygonPair, matching: Matching) -> PolygonPair:
 
 
 def _points(c, e, t, k):
-    """The points of the polygon ``c`` (edges ``e``) at edge coordinates ``t`` (``0 <= t <= k``)."""
-    i = np.clip(np.floor(t).astype(np.int64), 0, k - 1)
-    frac = t - i
-    z = c[i, 0] + 1j * c[i, 1] + frac * e[i]
-    return np.ascontiguousarray(np.stack([z.real, z.imag], 1))
+    """The points (``(K, 2)``) of the polygon ``c`` (``k`` edges ``e``) at edge coordinates ``t`` (``0 <= t <= k``;
+    :func:`curvelib.planar._compiled_matching.points_at`)."""
+    out = np.empty((len(t), 2))
+    points_at(c, e[:k], np.ascontiguousarray(t, dtype=float), out)
+    return out

@@ -236,7 +236,7 @@ def plain_polish(C, y, closed, sweeps, tol, omega, extrapolate=0):
         new_value = cm.column_value(C, y)
         if new_value < value:
             omega = 1.0
-        elif new_value - value <= tol * new_value:
+        elif new_value - value <= tol * (1.0 - new_value):
             return sweep + 1
         value = new_value
         if omega == 1.0:
@@ -298,11 +298,14 @@ def follow_steps(A, B, start, angle, closed, rotations):
     from ..planar import matching as mt
     from ..planar._compiled_matching import crossings_matching, polish_columns
 
+    def better(found, best):
+        return best is None or found[2] > best[2] * (1 + 1e-13)
+
     def alternate(step, angle, rounds):
         best = None
         for _ in range(rounds):
             found = step(angle)
-            if best is not None and found[2] <= best[2] * (1 + 1e-13):
+            if not better(found, best):
                 break
             best = found
             if not rotations or abs(found[3] - angle) < 1e-12:
@@ -311,16 +314,30 @@ def follow_steps(A, B, start, angle, closed, rotations):
         return best
 
     def ascend(y, angle):
-        crossings = [y]
+        # the rounds but the last polished to ROUGH_TOL; a round that stops the alternation early polished on to
+        # POLISH_TOL at its angle, and kept if better
+        y = y.copy()
 
-        def step(angle):
+        def polish(angle, tol):
             W, C = mt._weights(A, B, angle)
-            crossings[0] = crossings[0].copy()
-            polish_columns(C, crossings[0], closed, mt.SWEEPS, mt.POLISH_TOL, min(max(2 - 12 / len(A), 1.5), 1.95),
-                           mt.EXTRAPOLATE)
-            return crossings_matching(A, B, W, crossings[0], rotations)
+            polish_columns(C, y, closed, mt.SWEEPS, tol, min(max(2 - 12 / len(A), 1.5), 1.95), mt.EXTRAPOLATE)
+            return crossings_matching(A, B, W, y, rotations)
 
-        return alternate(step, angle, mt.ROUNDS)
+        best = None
+        for round_index in range(mt.ROUNDS):
+            final = round_index == mt.ROUNDS - 1
+            found = polish(angle, mt.POLISH_TOL if final else mt.ROUGH_TOL)
+            stops = not better(found, best) or not rotations or abs(found[3] - angle) < 1e-12
+            if better(found, best):
+                best = found
+            if stops:
+                if not final and mt.ROUGH_TOL > mt.POLISH_TOL:
+                    found = polish(angle, mt.POLISH_TOL)
+                    if better(found, best):
+                        best = found
+                return best
+            angle = found[3]
+        return best
 
     r = mt.grid_points(len(A), len(B))
     return alternate(lambda angle: ascend(mt._grid_search(mt._weights(A, B, angle)[1], start, r), angle), angle,

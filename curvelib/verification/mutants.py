@@ -258,6 +258,21 @@ MUTANTS = [
            "planar/_compiled_matching.py",
            "turn_x[k] = np.interp(k2 * math.ceil(y_[0] / k2), y_, x_)",
            "turn_x[k] = np.interp(k2 * math.floor(y_[0] / k2), y_, x_)"),
+    Mutant("share-bounded-by-a-banded-path", "the first half of the starts bounds its last run by the second half's "
+           "first path sought within the band of its own last run, not in the whole rectangle as the second half "
+           "finds it", "planar/_compiled_matching.py",
+           "            if k == own_first or k == own_last:", "            if k == own_first:"),
+    Mutant("share-bins-one-start-late", "each half of the starts takes each start's bin from the straight path of "
+           "the start before it", "planar/_compiled_matching.py",
+           "straight = (own[s - low] if s < high else after[0]) % math.pi",
+           "straight = (own[max(s - low - 1, 0)] if s < high else after[0]) % math.pi"),
+    Mutant("ascent-stops-at-a-share-of-the-value", "the ascent stops when a sweep gains a share of the value, not of "
+           "what it lacks of its bound 1 (near a perfect match it stops far from its limit)",
+           "planar/_compiled_matching.py",
+           "        elif new_value - value <= tol * (1.0 - new_value):", "        elif new_value - value <= tol * new_value:"),
+    Mutant("rough-round-left-rough", "a round of the ascent that stops the alternation early is kept as polished to "
+           "the rough tolerance, not polished on to POLISH_TOL", "planar/_compiled_matching.py",
+           "                if not final and rough > tol:", "                if False:"),
     Mutant("helper-searches-the-first-side-again", "the second side's search matches the first polygon to the second "
            "again, from the first side's starts, instead of the second to the first", "planar/matching.py",
            "(B, A, closed, rotations, other_starts))", "(A, B, closed, rotations, one_starts))"),
