@@ -25,8 +25,8 @@ import numpy as np
 from .._compiled import _argsort
 
 __all__ = ["cell_weights", "path_pieces", "best_angle", "path_value", "straight_angles", "column_sums", "column_value",
-           "band_columns", "band_path", "screen_runs", "screen_share", "polish_columns", "column_path", "crossings_matching", "follow",
-           "polish_starts", "weights_at", "points_at", "distinct_best"]
+           "band_columns", "band_path", "screen_runs", "screen_share", "polish_columns", "column_path",
+           "crossings_matching", "follow", "polish_starts", "weights_at", "points_at", "distinct_best"]
 
 _jit = numba.njit(cache=True, error_model="numpy", nogil=True)
 
@@ -416,7 +416,7 @@ def _divide_starts(C, r, Qg, filled, below, above, M, paths, values, lo, hi, E, 
 @_jit
 def screen_runs(A, B, r, bins, rotations, band, part, parts):
     r"""The best grid paths (:func:`band_columns`, ``r`` points per edge, closed curves) for unit lifts ``A``
-    (``(k1,)``) and ``B`` (``(k2,)``) from the starts of share ``part`` of ``parts`` (1 or 2) of the runs: ``(values,
+    (``(k1,)``) and ``B`` (``(k2,)``) from the starts of share ``part`` of ``parts`` (1 or 2) of the starts: ``(values,
     paths, low, high)``, ``(r k2,)`` and ``(r k2, k1 + 1)``, filled for the starts ``low <= s < high``, the path from
     start ``s / r`` to ``s / r + k2`` as its crossings (grid indices).  The starts ``0 <= s < r k2`` fall into runs of one
     bin ``bins[s]`` (``(r k2,)``), each run screened at the weights of its bin's rotation ``rotations[bins[s]]``
@@ -426,9 +426,9 @@ def screen_runs(A, B, r, bins, rotations, band, part, parts):
     share's first start beginning a run; a share reads ``bins`` at its own starts and at ``high`` (modulo a turn) only:
 
     1. each run's first path, by one programme: the share's first run's in the whole rectangle, each later one's
-       within ``band`` grid points of the run before's first path, shifted by the starts' difference, and so the
-       first path of the run after the share's last one (the second share's first run, or the first run a turn on,
-       whose path the first share also gives, shifted by a turn, when it is the only one);
+       within ``band`` grid points of the run before's first path, shifted by the starts' difference; and the first
+       path of the next share (with two: at ``high``, or a turn on from the first share's) in the whole rectangle,
+       as that share finds it, or with one share its own first path shifted by a turn;
     2. the rest of each run by :func:`_divide_starts` between its first path and the next run's.
 
     With one bin (one weight) every value is that of the plain programme from its start (Maes' divide and conquer
@@ -521,9 +521,8 @@ def screen_share(A, B, r, angles, rotations, band, part, parts, keep, sweeps):
         for s in range(low, high + 1):
             straight = (own[s - low] if s < high else after[0]) % math.pi
             bins[s % M] = int(math.floor(straight * (angles / math.pi))) % angles
-    values, paths, first, last = screen_runs(A, B, r, bins, turns, band, part, parts)
-    places = np.arange(low, high) / r
-    kept = low + distinct_best(places, k2, values[low:high], keep)
+    values, paths, _, _ = screen_runs(A, B, r, bins, turns, band, part, parts)
+    kept = low + distinct_best(np.arange(low, high) / r, k2, values[low:high], keep)
     at = np.zeros(kept.shape[0])
     if rotations:
         for k in range(kept.shape[0]):
