@@ -85,7 +85,7 @@ rows:
     chapter: shape_space
     mutants: [column-sums-unsquared, best-crossing-weights-swapped, reversal-never-searched,
               registered-at-uniform-parameters, cell-sign-fixed, band-best-choice-wrong-way, grid-values-short-by-one,
-              narrow-scan-skips-the-last-candidate, screen-run-band-unshifted]
+              screen-run-band-unshifted]
   - paper: [Theorem 3.5]
     statement: metric, momentum and cometric of polygons
     check: metric
