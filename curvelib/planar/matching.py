@@ -126,8 +126,8 @@ POLISH_TOL = 1e-7
 ROUGH_TOL = 1e-5
 #: Threads of the search, 1 or 2.  With 2 the two halves of the screening (steps 1 and 2) and then the two sides'
 #: searches (step 5) run at once, the second of each in a helper thread (the compiled loops release the GIL; the same
-#: numbers as one after the other), with 1 one after the other.  The default is 2 where this process may run on more than one core;
-#: :func:`search_threads` overrides it in one thread.
+#: numbers as one after the other), with 1 one after the other.  The default is 2 where this process may run on more
+#: than one core; :func:`search_threads` overrides it in one thread.
 THREADS = 2 if (len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1) > 1 else 1
 
 
@@ -370,16 +370,16 @@ def registered_pair(pair: PolygonPair, matching: Matching) -> PolygonPair:
     """
     k1, k2 = len(pair.e1), len(pair.e2)
     x, y = common_refinement(matching, k1, k2, pair.closed)
-    C1, C2 = _points(pair.c1, pair.e1, x, k1), _points(pair.c2, pair.e2, y, k2)
+    C1, C2 = _points(pair.c1, pair.e1, x), _points(pair.c2, pair.e2, y)
     edges = len(C1) if pair.closed else len(C1) - 1
     E1, E2 = np.empty(edges, complex), np.empty(edges, complex)
     L1, L2, _ = pair_edges(C1, C2, pair.closed, E1, E2)          # the compiled pass of curvelib._pairs
     return tuple.__new__(PolygonPair, (C1, C2, pair.closed, E1, L1, E2, L2))
 
 
-def _points(c, e, t, k):
-    """The points (``(K, 2)``) of the polygon ``c`` (``k`` edges ``e``) at edge coordinates ``t`` (``0 <= t <= k``;
+def _points(c, e, t):
+    """The points (``(K, 2)``) of the polygon ``c`` (edges ``e``) at edge coordinates ``t`` (``0 <= t <= len(e)``;
     :func:`curvelib.planar._compiled_matching.points_at`)."""
     out = np.empty((len(t), 2))
-    points_at(c, e[:k], np.ascontiguousarray(t, dtype=float), out)
+    points_at(c, e, np.ascontiguousarray(t, dtype=float), out)
     return out

@@ -282,9 +282,9 @@ MUTANTS = [
            "    for backwards in (False,):\n        second"),
     Mutant("registered-at-uniform-parameters", "the registered polygon sampled at the first polygon's parameters "
            "scaled to the second's edges, not at the matched ones", "planar/matching.py",
-           "C1, C2 = _points(pair.c1, pair.e1, x, k1), _points(pair.c2, pair.e2, y, k2)",
-           "C1, C2 = _points(pair.c1, pair.e1, x, k1), _points(pair.c2, pair.e2, np.mod(y[0] + (x - x[0]) * k2 / k1, "
-           "k2) if pair.closed else x * k2 / k1, k2)"),
+           "C1, C2 = _points(pair.c1, pair.e1, x), _points(pair.c2, pair.e2, y)",
+           "C1, C2 = _points(pair.c1, pair.e1, x), _points(pair.c2, pair.e2, np.mod(y[0] + (x - x[0]) * k2 / k1, "
+           "k2) if pair.closed else x * k2 / k1)"),
     Mutant("grassmann-log-transposed", "the Grassmann logarithm decomposes Y2^T Y1 instead of Y1^T Y2 (the geodesic "
            "modulo rotations misses its target: a NaN distance)", "planar/grassmann.py",
            "U, sv, Vt = np.linalg.svd(np.swapaxes(Y1, -1, -2) @ Y2)", "U, sv, Vt = np.linalg.svd(np.swapaxes(Y2, -1, -2) @ Y1)"),
