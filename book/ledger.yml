@@ -69,6 +69,7 @@ rows:
             tests/test_shape_space.py::test_the_compiled_kernels_are_their_references,
             tests/test_shape_space.py::test_the_ascent_is_the_plain_ascent,
             tests/test_shape_space.py::test_the_geometric_jumps_speed_up_the_slow_ascent,
+            tests/test_shape_space.py::test_the_over_relaxed_ascent_takes_the_jumps_too,
             tests/test_shape_space.py::test_a_creeping_chain_is_followed_by_doubling_steps,
             tests/test_shape_space.py::test_the_registered_pair_is_the_matched_curves,
             tests/test_shape_space.py::test_a_hinted_matching_is_measured_beside_the_search,

@@ -369,8 +369,9 @@ def test_the_points_at_edge_coordinates_lie_on_their_edges(rng):
 def test_near_a_perfect_match_the_ascent_stops_within_a_share_of_what_the_value_lacks():
     """Two samplings of one curve (the second at a warp), n = 128 and 192: the value F of the best path is within
     1e-4 of its bound 1, and the distance goes as the square root of 1 - F, so the ascent must stop when a sweep
-    gains a small share of 1 - F (POLISH_TOL), not of F: then less than 1e-5 of 1 - F remains to the ascent's
-    limit.  A stop at the same share of F leaves 2% to 8% of it here (so the case tells the two rules apart)."""
+    gains a small share of 1 - F (POLISH_TOL), not of F: then less than 3e-5 of 1 - F remains to the ascent's
+    limit (1.0e-6 and 1.2e-5 here).  A stop at the same share of F leaves 2% to 8% of it (so the case tells the two
+    rules apart)."""
     def curve(s):
         return np.stack([np.cos(s) + 0.3 * np.cos(2 * s), np.sin(s) + 0.1 * np.sin(3 * s)], 1)
 
@@ -388,7 +389,7 @@ def test_near_a_perfect_match_the_ascent_stops_within_a_share_of_what_the_value_
             y = start.copy()
             cm.polish_columns(C, y, True, mt.SWEEPS, tol, 1.7, mt.EXTRAPOLATE)
             left.append((best - cm.column_value(C, y)) / (1 - best))
-        assert 0 <= left[0] < 1e-5 and left[1] > 1e-2
+        assert 0 <= left[0] < 3e-5 and left[1] > 1e-2
 
 
 @pytest.mark.parametrize("n", [40, 160])
@@ -432,6 +433,31 @@ def test_the_geometric_jumps_speed_up_the_slow_ascent():
             cm.polish_columns(C, y, True, 60, 0.0, 1.0, extrapolate)
             gaps.append(cm.column_value(C, limit) - cm.column_value(C, y))
         assert gaps[0] > 1e-7 and -1e-13 < gaps[1] < 1e-2 * gaps[0]
+
+
+def test_the_over_relaxed_ascent_takes_the_jumps_too():
+    """An over-relaxed ascent whose sweeps never lower the value stays over-relaxed to the end, so the jumps must serve
+    it as well: two samplings of one ellipse (n = 128), over-relaxed by 1.5, to a share 1e-7 of what the value lacks
+    (:data:`curvelib.planar.matching.POLISH_TOL`): with a jump every 4 sweeps, at most half the sweeps without jumps
+    (332 without, 137 with) and no further from the limit (400,000 plain sweeps); jumps taken only in plain sweeps
+    (as before) give the same sweeps with and without them and fail this."""
+    n = 128
+    t = 2 * np.pi * np.arange(n) / n
+    lifts = []
+    for warp in (0.0, 0.5):
+        z = 2 * np.cos(t + warp * np.sin(t)) + 1j * np.sin(t + warp * np.sin(t))
+        e = np.roll(z, -1) - z
+        lifts.append(mt.unit_lift(e, np.abs(e).sum()))
+    W, C = mt._weights(*lifts, 0.0)
+    start = mt._grid_search(C, 0, mt.grid_points(n, n))
+    limit = start.copy()
+    cm.polish_columns(C, limit, True, 400000, 0.0, 1.0, 0)
+    sweeps, gaps = [], []
+    for extrapolate in (0, 4):
+        y = start.copy()
+        sweeps.append(cm.polish_columns(C, y, True, mt.SWEEPS, 1e-7, 1.5, extrapolate))
+        gaps.append(cm.column_value(C, limit) - cm.column_value(C, y))
+    assert sweeps[1] <= sweeps[0] / 2 and -1e-13 < gaps[1] <= gaps[0]
 
 
 def test_a_creeping_chain_is_followed_by_doubling_steps(rng):

@@ -584,7 +584,7 @@ def polish_columns(C, y, closed, sweeps, tol, omega, extrapolate):
     move past a corner, so the cells of the path change.  Stops when a sweep raises the value by at most ``tol``
     times what it lacks of its bound 1 (Cauchy-Schwarz; near a perfect match the distance goes as the square root of
     that, so a share of the value itself would stop far short); returns the sweeps done.  Every ``extrapolate``
-    plain sweeps (0: never) the crossings jump along the last two steps if that raises the value
+    sweeps, over-relaxed or plain (0: never), the crossings jump along the last two steps if that raises the value
     (:func:`_extrapolated`): a chain that converges slowly (``O(k1^2)`` plain sweeps) or creeps gets most of the way
     at once.  The same numbers as the plain ascent with those jumps
     (:func:`curvelib.verification.matching_reference.plain_polish`), with less work: a crossing that stayed put is
@@ -598,7 +598,7 @@ def polish_columns(C, y, closed, sweeps, tol, omega, extrapolate):
     settled = np.full(k1 + 1, -2, np.int64)                      # the step at which it last stayed where it was
     step = 0
     before, before_last, trial = y.copy(), y.copy(), np.empty_like(y)   # the crossings before the last two sweeps
-    plain = 0                                                    # plain sweeps since the last extrapolation
+    since_jump = 0                                               # sweeps since the last extrapolation
     for sweep in range(sweeps):
         if extrapolate:
             before_last[:] = before
@@ -635,16 +635,17 @@ def polish_columns(C, y, closed, sweeps, tol, omega, extrapolate):
         elif new_value - value <= tol * (1.0 - new_value):
             return sweep + 1
         value = new_value
-        if omega == 1.0:
-            plain += 1
-            if extrapolate and plain >= extrapolate:
-                plain = 0
-                jumped = _extrapolated(C, y, before, before_last, closed, value, trial)
-                if jumped > value:
-                    y[:] = trial
-                    value = jumped
-                    step += 1
-                    moved[:] = step                              # every crossing's neighbours moved
+        # the jumps serve the over-relaxed sweeps too: a creeping chain, each crossing held back by its neighbour,
+        # never overshoots, so its over-relaxation would last to the end (1547 sweeps on one pair of cells)
+        since_jump += 1
+        if extrapolate and since_jump >= extrapolate:
+            since_jump = 0
+            jumped = _extrapolated(C, y, before, before_last, closed, value, trial)
+            if jumped > value:
+                y[:] = trial
+                value = jumped
+                step += 1
+                moved[:] = step                                  # every crossing's neighbours moved
     return sweeps
 
 
@@ -665,7 +666,7 @@ def _along(y, before, factor, closed, k2, out):
 
 @_jit
 def _extrapolated(C, y, before, before_last, closed, value, trial):
-    r"""The plain ascent's last two steps ``d = y - before`` and ``d' = before - before_last``, if nearly parallel
+    r"""The ascent's last two steps ``d = y - before`` and ``d' = before - before_last``, if nearly parallel
     (cosine above 0.99), followed: shrinking by ``rho = <d, d'> / |d'|^2 < CREEP``, to their geometric limit
     ``y + rho / (1 - rho) d`` (or a quarter, a sixteenth ... of that step, the first that keeps the crossings in order
     and raises the value); not shrinking (crossings that creep, each held back by its neighbour), by ``2 d``,

@@ -46,7 +46,7 @@ starts need not cross, and the best choice on one line moves up with the point o
    :func:`curvelib.planar._compiled_matching.screen_share`), and the best :data:`SEEDS` of both halves followed;
 3. dynamic programming over the ``y_i`` on a grid of :func:`grid_points` points per edge of the second polygon;
 4. coordinate ascent on the ``y_i``, each moved to its exact best place between its neighbours (past corners too,
-   so the cells of the path change; closed curves: the start moves as well; every :data:`EXTRAPOLATE` plain sweeps a
+   so the cells of the path change; closed curves: the start moves as well; every :data:`EXTRAPOLATE` sweeps a
    jump along the last two steps, to their geometric limit or, if they do not shrink, by doubling steps, kept if it
    raises :math:`F`), alternating with the best angle of the path (exact,
    :func:`curvelib.planar._compiled_matching.best_angle`) until neither improves (:data:`ROUNDS`); each ascent stops
@@ -118,7 +118,7 @@ SCREEN_KEEP = 8
 SCREEN_SWEEPS = 8
 #: Sweeps of the coordinate ascent, at most.
 SWEEPS = 20000
-#: Plain sweeps of the ascent between extrapolations of its steps (0 for none).
+#: Sweeps of the ascent (over-relaxed or plain) between extrapolations of its steps (0 for none).
 EXTRAPOLATE = 4
 #: The ascent stops when a sweep raises the value :math:`F` by at most this share of :math:`1 - F` (its last round).
 POLISH_TOL = 1e-7

@@ -214,13 +214,13 @@ def plain_polish(C, y, closed, sweeps, tol, omega, extrapolate=0):
     :func:`curvelib.planar._compiled_matching.polish_columns` without its economies; returns the sweeps done.  Each
     step is the kernel's exact :func:`~curvelib.planar._compiled_matching._best_crossing` (which the tests check
     against a fine search), the value :func:`~curvelib.planar._compiled_matching.column_value` after every sweep; every
-    ``extrapolate`` plain sweeps the jump of :func:`geometric_jump`, taken if it raises the value."""
+    ``extrapolate`` sweeps (over-relaxed or plain) the jump of :func:`geometric_jump`, taken if it raises the value."""
     from curvelib.planar import _compiled_matching as cm
 
     k1, k2 = len(y) - 1, C.shape[1] - 1
     value = cm.column_value(C, y)
     steps = [y.copy(), y.copy()]                                 # the crossings before the last two sweeps
-    plain = 0
+    since_jump = 0
     for sweep in range(sweeps):
         steps = [steps[1], y.copy()]
         for i in range(0 if closed else 1, k1):
@@ -239,13 +239,12 @@ def plain_polish(C, y, closed, sweeps, tol, omega, extrapolate=0):
         elif new_value - value <= tol * (1.0 - new_value):
             return sweep + 1
         value = new_value
-        if omega == 1.0:
-            plain += 1
-            if extrapolate and plain >= extrapolate:
-                plain = 0
-                jump = geometric_jump(C, y, steps[1], steps[0], closed, value)
-                if jump is not None:
-                    y[:], value = jump
+        since_jump += 1                                          # over-relaxed sweeps count as well
+        if extrapolate and since_jump >= extrapolate:
+            since_jump = 0
+            jump = geometric_jump(C, y, steps[1], steps[0], closed, value)
+            if jump is not None:
+                y[:], value = jump
     return sweeps
 
 

@@ -270,6 +270,12 @@ MUTANTS = [
            "what it lacks of its bound 1 (near a perfect match it stops far from its limit)",
            "planar/_compiled_matching.py",
            "        elif new_value - value <= tol * (1.0 - new_value):", "        elif new_value - value <= tol * new_value:"),
+    Mutant("jumps-only-in-plain-sweeps", "the ascent's jumps along its last two steps are tried only once the "
+           "over-relaxation has overshot (a creeping chain, which never overshoots, creeps to the end)",
+           "planar/_compiled_matching.py",
+           "        if extrapolate and since_jump >= extrapolate:\n            since_jump = 0\n            jumped",
+           "        if omega == 1.0 and extrapolate and since_jump >= extrapolate:\n            since_jump = 0\n"
+           "            jumped"),
     Mutant("rough-round-left-rough", "a round of the ascent that stops the alternation early is kept as polished to "
            "the rough tolerance, not polished on to POLISH_TOL", "planar/_compiled_matching.py",
            "                if not final and rough > tol:", "                if False:"),
