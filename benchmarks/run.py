@@ -433,7 +433,8 @@ def bench_shape_space(sizes=(32, 64, 128), pairs=10, growth=(32, 64, 128, 256, 5
     if not srv:
         print("(fdasrsf is not installed: pip install -e '.[bench]' for its column)")
     print(f"(reparam: with the search's two sides in two threads, matching.THREADS = {matching.THREADS}; one thread: "
-          "the same pairs one side after the other, each pair timed alternately with the two; the same distances)")
+          "the same pairs one side after the other, the same distances; each pair the best of 3 calls back to back, "
+          "with two threads, then with one, fdasrsf's the same way: interference only adds time)")
     print(f"{'n':>5} {'reparam ms/pair':>16} {'one thread':>11} {'starting point ms':>18} {'ratio':>7} {'fdasrsf ms':>11} "
           f"{'ours on those':>14} {'fdasrsf/ours':>13} {'one thread':>11} {'mean d':>8} {'mean d without':>15} "
           f"{'second side better':>19} {'6 starts: longer in':>20} {'by at most':>11}")
@@ -443,23 +444,21 @@ def bench_shape_space(sizes=(32, 64, 128), pairs=10, growth=(32, 64, 128, 256, 5
         cl.distance(*couples[0], modulo_reparametrization=True, **every)                 # compiled once
         d, each, alone = np.empty(pairs), np.empty(pairs), np.empty(pairs)
         for k, (a, b) in enumerate(couples):
-            t0 = time.perf_counter()
-            d[k] = cl.distance(a, b, modulo_reparametrization=True, **every)
-            each[k] = time.perf_counter() - t0
+            def reparam():
+                return cl.distance(a, b, modulo_reparametrization=True, **every)
+            d[k] = reparam()
+            each[k] = repeat_times(reparam, repeat=3)[1]
             with matching.search_threads(1):
-                t0 = time.perf_counter()
-                same = cl.distance(a, b, modulo_reparametrization=True, **every)
-                alone[k] = time.perf_counter() - t0
+                same = reparam()
+                alone[k] = repeat_times(reparam, repeat=3)[1]
             assert same == d[k], (n, k, same, d[k])
         t_reparam = each.mean()
         t0 = time.perf_counter()
         d0 = np.array([cl.distance(a, b, modulo_starting_point=True, **every) for a, b in couples])
         t_plain = (time.perf_counter() - t0) / pairs
         if srv:
-            t0 = time.perf_counter()
-            for a, b in couples[:srv_pairs]:
-                srv_distance(a, b)
-            t_srv = (time.perf_counter() - t0) / srv_pairs
+            t_srv = np.mean([repeat_times(lambda a=a, b=b: srv_distance(a, b), repeat=3)[1]
+                             for a, b in couples[:srv_pairs]])
             # the ratio on the same pairs: the first ones, whose cost may differ from the mean of all
             srv_columns = f"{1e3 * t_srv:>11.0f} {1e3 * each[:srv_pairs].mean():>14.1f} " \
                           f"{t_srv / each[:srv_pairs].mean():>13.0f} {t_srv / alone[:srv_pairs].mean():>11.0f}"

@@ -73,6 +73,7 @@ rows:
             tests/test_shape_space.py::test_a_creeping_chain_is_followed_by_doubling_steps,
             tests/test_shape_space.py::test_the_registered_pair_is_the_matched_curves,
             tests/test_shape_space.py::test_a_hinted_matching_is_measured_beside_the_search,
+            tests/test_shape_space.py::test_a_matching_is_skipped_only_when_its_value_bounds_it_above_the_best,
             tests/test_shape_space.py::test_the_mean_gradient_carries_the_sign_of_each_row_of_the_frame,
             tests/test_shape_space.py::test_an_iteration_whose_steps_all_raise_the_sum_stalls_at_the_last_mean,
             tests/test_shape_space.py::test_the_two_sides_run_at_once_with_the_same_numbers,

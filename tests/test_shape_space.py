@@ -759,3 +759,39 @@ def test_a_forked_child_starts_its_own_helper_thread(rng, monkeypatch):
     assert mt._helper_pool is not None                               # the parent's helper is running
     with multiprocessing.get_context("fork").Pool(1) as pool:
         assert pool.apply_async(_distance_in_a_child, (c1, c2)).get(timeout=120) == expected
+
+
+def test_a_matching_is_skipped_only_when_its_value_bounds_it_above_the_best(monkeypatch):
+    """Closed curves modulo rotations: the exact distance of every matching the route measures is at least
+    lower_bound of its value (cells at 40 points, G with and without the scaling quotient and the metric without
+    1/length; a cell against itself, where F rounds to just below 1), the bound close somewhere (within 1%: it is
+    not vacuous), and the route that skips by it returns what it returns measuring every matching, bitwise, while
+    skipping some (a bound too high, the frames' distance 2 arccos F instead of sqrt(2) arccos F, fails)."""
+    from curvelib.planar import shape_space as ss
+
+    outlines, _, _ = cl.datasets.load_cells()
+    picks = np.random.default_rng(5).choice(len(outlines), (12, 2))
+    picks[0, 1] = picks[0, 0]
+    plain, measured, skipped = ss._measured, [], []
+
+    def recorded(pair, found, options):
+        solution, registered = plain(pair, found, options)
+        measured.append((solution.distance, ss.lower_bound(pair, options, found.value)))
+        return solution, registered
+
+    def counted(pair, options, value, best):
+        skipped.append(ss.lower_bound(pair, options, value) > best.distance * (1 + 1e-9))
+        return False                                            # measure every matching
+
+    monkeypatch.setattr(ss, "_measured", recorded)
+    for options in (dict(modulo_scaling=True), {}, dict(scale_invariant=False)):
+        for i, j in picks:
+            a, b = cl.resample(outlines[i], 40), cl.resample(outlines[j], 40)
+            quick = cl.distance(a, b, modulo_rotations=True, modulo_reparametrization=True, **options)
+            with monkeypatch.context() as m:
+                m.setattr(ss, "_cannot_beat", counted)
+                every = cl.distance(a, b, modulo_rotations=True, modulo_reparametrization=True, **options)
+            assert quick == every, (options, i, j)
+    distances, bounds = np.array(measured).T
+    assert np.all(distances >= bounds * (1 - 1e-12)) and np.any(distances < 1.01 * bounds)
+    assert 0 < sum(skipped) < len(skipped)

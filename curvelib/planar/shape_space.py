@@ -13,7 +13,8 @@ totally geodesic).  So the route
    ``modulo_reversal`` also for the second polygon traced backwards);
 2. registers the second polygon by each, :func:`curvelib.planar.matching.registered_pair`, and measures the pair exactly by
    the route its other quotients name (:mod:`curvelib._routes`: ``open``, ``open modulo rotations``, ``stiefel`` or
-   ``grassmann``, on the refinement's number of edges);
+   ``grassmann``, on the refinement's number of edges); closed curves modulo rotations skip a matching whose value
+   bounds its distance above the best one measured (:func:`lower_bound`: it could not win);
 3. with polygons of one number of vertices, also measures them as given (every starting vertex, closed curves), the
    identity among the reparametrizations;
 
@@ -24,14 +25,17 @@ by a heuristic search (what it certifies: :mod:`curvelib.planar.matching`).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .._pairs import PolygonPair, reversed_second, swapped_pair
 from .._routes import cached_options
 from .exact import EXACT_ROUTES
 from .matching import Matching, candidates, grid_points, registered_pair, unit_lift
+from .solution import curve_distance
 
-__all__ = ["reparametrization_route", "ShapeSpaceDistance", "identity_matching"]
+__all__ = ["reparametrization_route", "ShapeSpaceDistance", "identity_matching", "lower_bound"]
 
 
 
@@ -120,11 +124,14 @@ def reparametrization_route(pair: PolygonPair, options, hints=()) -> ShapeSpaceD
     first = swapped_pair(pair) if swap else pair
     k1, k2 = len(pair.e1), len(pair.e2)
     A = unit_lift(first.e1, first.L1)
+    bounded = pair.closed and options.modulo_rotations          # the Grassmann route: a bound from the value
     best = None
     for backwards in ((False, True) if options.modulo_reversal else (False,)):
         second = reversed_second(first) if backwards else first
         for found in candidates(A, unit_lift(second.e2, second.L2), closed=pair.closed,
                                 rotations=options.modulo_rotations):
+            if bounded and best is not None and _cannot_beat(pair, options, found.value, best[0]):
+                continue                                        # measuring it could not change the result
             found = _user_matching(found, swap, backwards, k1, k2, pair.closed)
             solution, registered = _measured(pair, found, options)
             if best is None or _better(solution, best[0]):
@@ -165,6 +172,28 @@ def _measured(pair: PolygonPair, found: Matching, options):
     registered = registered_pair(pair, found)
     inner = _inner_options(options, len(registered.e1))
     return EXACT_ROUTES[inner.route].solve(registered, inner), registered
+
+
+def lower_bound(pair: PolygonPair, options, value: float) -> float:
+    r"""A lower bound of the exact distance modulo rotations of the closed polygons of ``pair`` registered by any
+    matching of value :math:`F` (:mod:`curvelib.planar.matching`).
+
+    On each piece of the common refinement the Grassmann lifts of the two polygons
+    (:func:`curvelib.planar.lift.unit_lift`, :math:`\sqrt2` times the matching's) are :math:`\pm\sqrt2A_i\sqrt{dx}` and
+    :math:`\pm\sqrt2B_j\sqrt{dy}`, so whatever the signs :math:`s`, the rotation part of the registered pair is
+    :math:`|Z| = 2\max_\alpha\mathrm{Re}(e^{i\alpha}\sum s\bar A_iB_j\sqrt{dx\,dy}) \le 2F`, and the principal angles have
+    :math:`\cos\theta_1 + \cos\theta_2 = |Z|` (:func:`curvelib.planar.alignment.align_lifts`).
+    :math:`\arccos^2` is convex and decreasing, so :math:`\theta_1^2 + \theta_2^2 \ge 2\arccos^2F`, and the distance,
+    increasing in the frames' distance :math:`\sqrt{\theta_1^2 + \theta_2^2}`
+    (:func:`curvelib.planar.solution.curve_distance`; a reparametrization keeps the lengths), is at least its value
+    at :math:`\sqrt2\arccos F`.  ``F`` is raised by 1e-12 against its round-off (:math:`\arccos` is steep at 1)."""
+    return curve_distance(pair, options, math.sqrt(2.0) * math.acos(min(value + 1e-12, 1.0)))
+
+
+def _cannot_beat(pair: PolygonPair, options, value: float, best) -> bool:
+    """Whether a matching of value ``value`` cannot give a distance below the exact solution ``best`` (closed
+    curves modulo rotations): its :func:`lower_bound` above ``best.distance`` by more than round-off."""
+    return best.status in ("converged", "collapse") and lower_bound(pair, options, value) > best.distance * (1 + 1e-9)
 
 
 def _better(solution, best) -> bool:

@@ -282,6 +282,10 @@ MUTANTS = [
     Mutant("helper-searches-the-first-side-again", "the second side's search matches the first polygon to the second "
            "again, from the first side's starts, instead of the second to the first", "planar/matching.py",
            "(B, A, closed, rotations, other_starts))", "(A, B, closed, rotations, one_starts))"),
+    Mutant("lower-bound-two-arccos", "the bound that lets the route skip a matching takes the frames' distance 2 "
+           "arccos F instead of sqrt(2) arccos F (too high: a matching that would win is skipped)",
+           "planar/shape_space.py", "math.sqrt(2.0) * math.acos(min(value + 1e-12, 1.0))",
+           "2.0 * math.acos(min(value + 1e-12, 1.0))"),
     Mutant("reversal-never-searched", "modulo_reversal accepted but the second polygon never matched backwards",
            "planar/shape_space.py",
            "    for backwards in ((False, True) if options.modulo_reversal else (False,)):\n        second",
