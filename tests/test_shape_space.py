@@ -772,15 +772,15 @@ def test_a_matching_is_skipped_only_when_its_value_bounds_it_above_the_best(monk
     outlines, _, _ = cl.datasets.load_cells()
     picks = np.random.default_rng(5).choice(len(outlines), (12, 2))
     picks[0, 1] = picks[0, 0]
-    plain, measured, skipped = ss._measured, [], []
+    plain, rule, measured, skipped = ss._measured, ss._cannot_beat, [], []
 
     def recorded(pair, found, options):
         solution, registered = plain(pair, found, options)
         measured.append((solution.distance, ss.lower_bound(pair, options, found.value)))
         return solution, registered
 
-    def counted(pair, options, value, best):
-        skipped.append(ss.lower_bound(pair, options, value) > best.distance * (1 + 1e-9))
+    def counted(*args):
+        skipped.append(rule(*args))                             # what the route would skip
         return False                                            # measure every matching
 
     monkeypatch.setattr(ss, "_measured", recorded)
