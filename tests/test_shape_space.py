@@ -410,20 +410,22 @@ def test_both_sides_start_from_the_same_polished_path(n):
     assert (angle + turned / 2) % np.pi == pytest.approx(0, abs=1e-2) and back == -angle
 
 
+def _ellipse_lift(n, warp):
+    """The unit lift of the ellipse with axes 2 and 1 sampled at n parameters t + warp sin t."""
+    t = 2 * np.pi * np.arange(n) / n
+    t = t + warp * np.sin(t)
+    z = 2 * np.cos(t) + 1j * np.sin(t)
+    e = np.roll(z, -1) - z
+    return mt.unit_lift(e, np.abs(e).sum())
+
+
 def test_the_geometric_jumps_speed_up_the_slow_ascent():
     """Two samplings of one ellipse: the plain ascent's crossings converge slowly to the best path (a chain of
     crossings moving together, geometrically); after 60 sweeps with a jump every 4 the value is within a hundredth
     of the plain ascent's gap to the limit (400,000 plain sweeps), never above the limit; a jump that lands short (a
     wrong factor) or never happens fails this."""
-    def ellipse_lift(n, warp):
-        t = 2 * np.pi * np.arange(n) / n
-        t = t + warp * np.sin(t)
-        z = 2 * np.cos(t) + 1j * np.sin(t)
-        e = np.roll(z, -1) - z
-        return mt.unit_lift(e, np.abs(e).sum())
-
     for n, warp in ((32, 0.3), (64, 0.5)):
-        W, C = mt._weights(ellipse_lift(n, 0.0), ellipse_lift(n, warp), 0.0)
+        W, C = mt._weights(_ellipse_lift(n, 0.0), _ellipse_lift(n, warp), 0.0)
         start = mt._grid_search(C, 0, mt.grid_points(n, n))
         limit = start.copy()
         cm.polish_columns(C, limit, True, 400000, 0.0, 1.0, 0)
@@ -442,13 +444,7 @@ def test_the_over_relaxed_ascent_takes_the_jumps_too():
     (332 without, 137 with) and no further from the limit (400,000 plain sweeps); jumps taken only in plain sweeps
     (as before) give the same sweeps with and without them and fail this."""
     n = 128
-    t = 2 * np.pi * np.arange(n) / n
-    lifts = []
-    for warp in (0.0, 0.5):
-        z = 2 * np.cos(t + warp * np.sin(t)) + 1j * np.sin(t + warp * np.sin(t))
-        e = np.roll(z, -1) - z
-        lifts.append(mt.unit_lift(e, np.abs(e).sum()))
-    W, C = mt._weights(*lifts, 0.0)
+    W, C = mt._weights(_ellipse_lift(n, 0.0), _ellipse_lift(n, 0.5), 0.0)
     start = mt._grid_search(C, 0, mt.grid_points(n, n))
     limit = start.copy()
     cm.polish_columns(C, limit, True, 400000, 0.0, 1.0, 0)
